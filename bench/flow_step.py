@@ -8,9 +8,11 @@ Prints the grid, the settings, milliseconds of wall time per coupling step, cell
 second (cells x sub-steps / wall time) and the real-time factor (wall time / simulated time).
 
 Then the whole coupled vehicle swims (``scenarios/swim_5mph.yaml``) through the in-process
-lockstep for ``--swim`` seconds: its real-time factor, and the share of it that is the flow.
+lockstep for ``--swim`` seconds once per flow window in ``--windows`` (``flow.window_steps``: 1 is
+the flow advanced within every coupling step): its real-time factor, the share of it that is the
+flow, and the swim's outcome, so that the window's cost and its effect are read side by side.
 
-Usage: .venv/bin/python bench/flow_step.py [--steps N] [--factors 1 2 4] [--swim S]
+Usage: .venv/bin/python bench/flow_step.py [--steps N] [--factors 1 2 4] [--swim S] [--windows 1 10]
 """
 
 from __future__ import annotations
@@ -47,7 +49,8 @@ def hull_body(x: float, water: float) -> tuple[RigidBody, tuple[float, float], f
     return body, prop, thrust
 
 
-def run(factor: int, steps: int, warmup: int) -> dict:
+def run(factor: int, steps: int, warmup: int, dt: float = DT_COUPLE) -> dict:
+    """``steps`` flow advances of ``dt`` each on the grid ``factor`` x finer than the default."""
     base = FlowConfig()
     cfg = dataclasses.replace(base, cells_x=base.cells_x * factor, cells_z=base.cells_z * factor)
     body, prop, thrust = hull_body(8.0, cfg.water_level)
@@ -65,17 +68,17 @@ def run(factor: int, steps: int, warmup: int) -> dict:
         if k == warmup:
             t0 = time.perf_counter()
             subs = 0
-        r = solver.advance(DT_COUPLE, [b], [d])
+        r = solver.advance(dt, [b], [d])
         subs += r.substeps
-        t_sim += DT_COUPLE
+        t_sim += dt
     wall = time.perf_counter() - t0
     cells = cfg.cells_x * cfg.cells_z
     return {
         "grid": f"{cfg.cells_x} x {cfg.cells_z} cells of {cfg.length / cfg.cells_x:.4f} x {cfg.height / cfg.cells_z:.4f} m",
-        "ms_per_step": 1e3 * wall / steps,
+        "ms_per_step": 1e3 * wall / steps * DT_COUPLE / dt,
         "cell_updates_per_s": cells * subs / wall,
-        "substeps_per_step": subs / steps,
-        "real_time_factor": wall / (steps * DT_COUPLE),
+        "substeps_per_advance": subs / steps,
+        "real_time_factor": wall / (steps * dt),
         "drift": r.volume_drift,
         "wet": r.discs[0].wet_fraction,
         "thrust": thrust,
@@ -87,6 +90,7 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=200, help="timed coupling steps on the default grid (fewer on finer grids)")
     ap.add_argument("--factors", type=int, nargs="+", default=[1, 2, 4], help="grid refinement factors")
     ap.add_argument("--swim", type=float, default=10.0, help="seconds of coupled swim through the lockstep (0: skip)")
+    ap.add_argument("--windows", type=int, nargs="+", default=[1, 10], help="flow windows (coupling steps) of the swims")
     args = ap.parse_args()
     cfg = FlowConfig()
     print(f"domain {cfg.length} x {cfg.height} m, water depth {cfg.water_level} m, front {cfg.front}, CFL {cfg.cfl}, "
@@ -94,20 +98,27 @@ def main() -> None:
     body, _, thrust = hull_body(8.0, cfg.water_level)
     print(f"default hull (7.8 m, afloat at z_cg {body.pose[1] - cfg.water_level:+.3f} m, trim {body.pose[2]:+.4f} rad) "
           f"at 5 mph, one disc (r 0.225 m) at {thrust:.0f} N/m")
-    flow_ms = None
+    flow_ms: dict[int, float] = {}
     for f in args.factors:
         steps = max(10, args.steps // (f * f))
         res = run(f, steps, warmup=max(5, steps // 10))
         print(f"x{f}: {res['grid']}: {res['ms_per_step']:.2f} ms/step, {res['cell_updates_per_s']:.3g} cell updates/s, "
-              f"{res['substeps_per_step']:.2f} sub-steps/step, real-time factor {res['real_time_factor']:.2f}, "
+              f"{res['substeps_per_advance']:.2f} sub-steps/step, real-time factor {res['real_time_factor']:.2f}, "
               f"volume drift {res['drift']:.1e}, disc wet fraction {res['wet']:.2f}")
         if f == 1:
-            flow_ms = res["ms_per_step"]
+            flow_ms[1] = res["ms_per_step"]
+    for window in sorted(set(args.windows) - {1}):
+        res = run(1, max(20, args.steps // window), warmup=5, dt=window * DT_COUPLE)
+        flow_ms[window] = res["ms_per_step"]
+        print(f"x1 advanced once per {window} coupling steps ({window * DT_COUPLE * 1e3:g} ms): {res['ms_per_step']:.2f} ms "
+              f"per coupling step, {res['substeps_per_advance']:.2f} sub-steps per advance, real-time factor "
+              f"{res['real_time_factor']:.2f}, volume drift {res['drift']:.1e}")
     if args.swim > 0:
-        swim(args.swim, flow_ms)
+        for window in args.windows:
+            swim(args.swim, window, flow_ms.get(window))
 
 
-def swim(seconds: float, flow_ms: float | None) -> None:
+def swim(seconds: float, window: int, flow_ms: float | None) -> None:
     """The coupled swim through the in-process lockstep (flow + rigid bodies + vehicle solver + ROS)."""
     import tempfile
     from pathlib import Path
@@ -116,13 +127,16 @@ def swim(seconds: float, flow_ms: float | None) -> None:
 
     scenario = Path(__file__).resolve().parents[1] / "scenarios" / "swim_5mph.yaml"
     with tempfile.TemporaryDirectory() as tmp:
-        prep = launch.prepare(scenario, tmp, duration=seconds)
+        prep = launch.prepare(scenario, tmp, duration=seconds, overrides={"flow.window_steps": window})
         summary = launch.run(prep, in_process=True)
     per_step = summary["wall_time_s"] / summary["steps"] * 1e3
     share = f", flow alone {flow_ms:.2f} ms/step ({flow_ms / per_step:.0%} of it)" if flow_ms else ""
-    print(f"coupled swim {scenario.name}, {seconds:g} s, in-process lockstep: {summary['wall_time_s']:.1f} s wall, "
-          f"{per_step:.2f} ms/step, real-time factor {summary['wall_time_s'] / summary['sim_time_s']:.2f}{share}; "
-          f"mean speed {summary['outcome']['mean_speed_mps']:.3f} m/s")
+    out = summary["outcome"]
+    print(f"coupled swim {scenario.name}, {seconds:g} s, flow window {window} step(s), in-process lockstep: "
+          f"{summary['wall_time_s']:.1f} s wall, {per_step:.2f} ms/step, real-time factor "
+          f"{summary['wall_time_s'] / summary['sim_time_s']:.2f}{share}; last {out['averaged_over_s']:g} s: mean speed "
+          f"{out['mean_speed_mps']:.3f} m/s, mean thrust {out['mean_thrust_N'] / 1e3:.1f} kN, draft {out['draft_m']:.3f} m, "
+          f"trim {out['trim_deg']:.2f} deg")
 
 
 if __name__ == "__main__":

@@ -17,14 +17,17 @@ def step_done_channels(bag_dir):
             for _, _, raw in bag.raw_messages(bag_dir, topics.STEP_DONE)]
 
 
-@pytest.fixture(scope="module")
-def floating(tmp_path_factory, scenarios):
+def run_floating(out, scenarios, **more):
     """The Table 1 hull released 5 cm above its Archimedes heave, propellers off (linear model, stiff springs)."""
-    out = tmp_path_factory.mktemp("float")
     overrides = {"vehicle.model": "linear", "linear.suspension_k_Npm": 1.0e6, "linear.suspension_c_Nspm": 2.0e4,
-                 "outcome.average_s": 4.2, "init.hull_position_m": [-12.0, 0.0, -0.159]}
+                 "outcome.average_s": 4.2, "init.hull_position_m": [-12.0, 0.0, -0.159], **more}
     prep = launch.prepare(scenarios / "swim_5mph.yaml", out, duration=10.0, overrides=overrides)
     return prep, launch.run(prep, in_process=True)
+
+
+@pytest.fixture(scope="module")
+def floating(tmp_path_factory, scenarios):
+    return run_floating(tmp_path_factory.mktemp("float"), scenarios)
 
 
 def test_floating_hull_settles_at_its_archimedes_draft(floating):
@@ -40,6 +43,20 @@ def test_floating_hull_settles_at_its_archimedes_draft(floating):
     assert out["draft_m"] == pytest.approx(eq.draft, rel=0.01)
     assert abs(out["trim_deg"] - np.degrees(eq.pitch)) < 0.5
     assert abs(out["mean_speed_mps"]) < 0.02 and out["mean_thrust_N"] == 0.0
+
+
+def test_a_flow_window_of_ten_steps_floats_the_hull_at_the_same_draft(floating, tmp_path, scenarios):
+    """flow.window_steps 10: the flow advances once per 20 ms with its hull load held (docs/flow.md)."""
+    _, every_step = floating
+    prep, summary = run_floating(tmp_path, scenarios, **{"flow.window_steps": 10})
+    assert summary["status"] == "succeeded", summary["reason"]
+    out, ref = summary["outcome"], every_step["outcome"]
+    assert out["draft_m"] == pytest.approx(ref["draft_m"], rel=0.005)  # 1.319 against 1.316 m
+    assert abs(out["trim_deg"] - ref["trim_deg"]) < 0.1
+    # It drifts aft a little faster (measured -0.028 against -0.009 m/s over the last 4.2 s), still at rest.
+    assert abs(out["mean_speed_mps"]) < 0.05
+    substeps = [c.values[telemetry.FLOW_SUBSTEPS][0] for c in step_done_channels(prep.bag_dir)]
+    assert all(n > 0 for n in substeps[::10]) and not any(substeps[k] for k in range(len(substeps)) if k % 10)
 
 
 def test_water_volume_is_conserved_and_flow_telemetry_recorded(floating):

@@ -1,4 +1,5 @@
-"""The two-phase flow solver of the flow/6DOF node: one call per coupling step.
+"""The two-phase flow solver of the flow/6DOF node: one call per advance (a coupling step, or a window
+of several: ``egress_flow.water``).
 
 Replaces STAR-CCM+ of the egress paper (sections 2.2, 4.1) with an
 incompressible two-phase Navier-Stokes solver in the vertical x-z plane:
@@ -13,7 +14,7 @@ incompressible two-phase Navier-Stokes solver in the vertical x-z plane:
   :mod:`egress_flow.surface_tension`); variable-density projection with the
   immersed solids' penalisation (:mod:`egress_flow.projection`,
   :mod:`egress_flow.immersed`);
-* adaptive sub-steps inside each coupling step under the limits of
+* adaptive sub-steps inside each advance under the limits of
   :func:`stable_time_step` (the one CFL helper).
 
 Boundary conditions (section 2.2, 2-D reduction): the aft (x-min), bottom and
@@ -30,9 +31,9 @@ metre of span (y).  The caller scales hull loads to 3-D by the hull beam
 (and disc loads by the span it assigns each disc), i.e. it assumes the flow
 is uniform across the beam; end effects at the hull sides are neglected.
 
-Loads on bodies are time-averaged over the coupling step (impulse / dt) and
+Loads on bodies are time-averaged over the advance (impulse / dt) and
 refer to the body reference point; see :mod:`egress_flow.immersed` for the
-conventions.  The body moves during the coupling step with the velocity it
+conventions.  The body moves during the advance with the velocity it
 was given (the caller integrates it; a body light relative to the water it
 moves needs the caller's implicit added-mass correction, with the matrix from
 :meth:`FlowSolver.probe_added_mass`; see ``validation.floating_box``).
@@ -420,10 +421,10 @@ class FlowSolver:
         eta = np.where(has, eta, np.nan)
         return np.interp(np.asarray(x, dtype=float), g.centres(0), eta)
 
-    def sample(self, x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Velocity (u, w) and water fraction alpha at points (bilinear), for the wheels' local-flow models."""
+    def velocity_at(self, x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Velocity (u, w) at points (bilinear), for the wheels' local-flow models."""
         g = self.grid
-        return bilinear(g, self.u, 0, x, z), bilinear(g, self.w, 1, x, z), bilinear(g, self.alpha, None, x, z)
+        return bilinear(g, self.u, 0, x, z), bilinear(g, self.w, 1, x, z)
 
     def pressure_at(self, x: np.ndarray, z: np.ndarray) -> np.ndarray:
         """Pressure (Pa) at points (bilinear)."""
@@ -550,7 +551,7 @@ class FlowSolver:
 
     # ------------------------------------------------------------ advance
     def advance(self, dt_couple: float, bodies: Sequence[RigidBody] = (), discs: Sequence[DiscInput] = ()) -> FlowStepResult:
-        """Advance the flow by one coupling step ``dt_couple`` with bodies moving at their given velocities.
+        """Advance the flow by ``dt_couple`` (a coupling step or a flow window) with bodies moving at their given velocities.
 
         Returns:
             Loads per body (time-averaged over the step), disc results (of the last sub-step),
@@ -585,7 +586,7 @@ class FlowSolver:
             if substeps > self.config.max_substeps:
                 i, k = np.unravel_index(np.argmax(np.abs(self.u[:-1]) + np.abs(self.w[:, :-1])), g.shape)
                 raise FlowBlowUp(self.step_count, g.centres(0)[i], g.centres(1)[k], "velocity",
-                                 f"needs more than {self.config.max_substeps} sub-steps (dt {h:.2e} s) in a {dt_couple} s coupling step")
+                                 f"needs more than {self.config.max_substeps} sub-steps (dt {h:.2e} s) in a {dt_couple} s advance")
             max_cfl = max(max_cfl, h * max(float(np.max(np.abs(self.u))) / g.spacing[0], float(np.max(np.abs(self.w))) / g.spacing[1]))
             tau = self.time + h - t0
             poses = [tuple(np.add(b.pose, np.multiply(b.velocity, tau))) for b in bodies]

@@ -94,13 +94,14 @@ class FlowNode(ContractNode):
         loads = Loads.from_vehicle(vl)
         stats: dict[str, np.ndarray] = {}
         if self.water is not None:
-            wl = self.water.advance(self.dt, self.bodies, vl.prop_on, vl.prop_rpm)
+            wl = self.water.advance(self.bodies, vl.prop_on, vl.prop_rpm)
             loads.hull_forces = [(wl.hull_force, self.bodies.x.copy()), (wl.thrust_force, wl.thrust_point)]
             loads.hull_torque = loads.hull_torque + wl.hull_torque
             loads.wheel_force = loads.wheel_force + wl.wheel_force
             loads.hull_added_mass = self.water.added_mass
+            loads.hull_reference_acceleration = wl.hull_reference_acceleration
             r = wl.step
-            stats = {telemetry.FLOW_SUBSTEPS: np.array([float(r.substeps)]),
+            stats = {telemetry.FLOW_SUBSTEPS: np.array([float(wl.substeps)]),
                      telemetry.FLOW_MAX_CFL: np.array([r.max_cfl]),
                      telemetry.WATER_VOLUME_DRIFT: np.array([r.volume_drift]),
                      telemetry.HULL_FLOW_FORCE: wl.hull_force, telemetry.THRUST_FORCE: wl.thrust_force}

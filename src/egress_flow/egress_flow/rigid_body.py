@@ -147,10 +147,12 @@ class Loads:
             world directions, N/m and N s/m (zero rows for wheels without contact).
         travel_stiffness, travel_damping: (n, 2) linearisation of ``travel_force``.
         hull_added_mass: (6, 6) added mass of the hull in its generalised speeds (V world, Ω hull
-            frame), or None. The hull forces then hold the flow's reaction to the previous step's
-            acceleration, and the step integrates ``(M + A) u̇ = Q + A u̇_prev`` (the implicit
+            frame), or None. The hull forces then hold the flow's reaction to an earlier
+            acceleration u̇_ref, and the step integrates ``(M + A) u̇ = Q + A u̇_ref`` (the implicit
             added-mass correction of FloatStepper, Roenby et al. 2024), which stays stable for a
             body light against the water it moves.
+        hull_reference_acceleration: u̇_ref, (6,): the acceleration whose reaction the flow's hull
+            force holds; None for the previous step's (a flow advanced with every step).
     """
 
     hull_forces: list[tuple[np.ndarray, np.ndarray]] = field(default_factory=list)
@@ -163,6 +165,7 @@ class Loads:
     travel_stiffness: np.ndarray | None = None
     travel_damping: np.ndarray | None = None
     hull_added_mass: np.ndarray | None = None
+    hull_reference_acceleration: np.ndarray | None = None
 
     @classmethod
     def from_vehicle(cls, vl: VehicleLoads) -> "Loads":
@@ -259,6 +262,7 @@ class VehicleBodies:
         """Generalised acceleration of the hull over the last step (for the added-mass correction)."""
         self._du_last = np.zeros(self.dof)
         """Change of the generalised speeds over the last step (the start of the next step's iteration)."""
+        self._rotation, self._rotation_of = np.eye(3), None
 
     @classmethod
     def from_params(cls, p: Mapping[str, Any]) -> "VehicleBodies":
@@ -293,7 +297,10 @@ class VehicleBodies:
 
     @property
     def rotation(self) -> np.ndarray:
-        return quat_to_matrix(self.q)
+        """Hull-to-world rotation of ``q`` (kept until ``q`` is replaced; the state is never changed in place)."""
+        if self._rotation_of is not self.q:
+            self._rotation, self._rotation_of = quat_to_matrix(self.q), self.q
+        return self._rotation
 
     @property
     def omega_world(self) -> np.ndarray:
@@ -425,7 +432,8 @@ class VehicleBodies:
         rhs_lin = h * cpl.G.T @ (-cpl.stiffness * (h / 2) * (cpl.G @ u0))
         if loads.hull_added_mass is not None:
             K_lin[0:6, 0:6] += loads.hull_added_mass
-            rhs_lin[0:6] += h * loads.hull_added_mass @ self.hull_acceleration
+            ref = self.hull_acceleration if loads.hull_reference_acceleration is None else loads.hull_reference_acceleration
+            rhs_lin[0:6] += h * loads.hull_added_mass @ ref
         held = _HeldLoads.of(loads, self)
         du = self._du_last.copy()  # the last step's change: a start closer to the fixed point than 0
         change_prev = 0.0

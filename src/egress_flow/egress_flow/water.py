@@ -1,6 +1,11 @@
 """The water around the vehicle: the flow solver coupled to the hull, the propellers and the wheels.
 
-One call per coupling step (egress paper section 4.5, flow/6DOF side):
+One call per coupling step (egress paper section 4.5, flow/6DOF side). The flow itself advances
+once per window of ``flow.window_steps`` coupling steps (docs/flow.md, "Flow window"): at the
+window's first step it is advanced over the whole window, with the hull moving at its velocity of
+that step and sub-steps under the CFL limit inside the window, and the window's mean hull load and
+thrust are then held over its steps, while the wheels' loads are evaluated every coupling step in
+the flow of the window. One step per window is the flow advanced within each coupling step.
 
 * the hull is a moving immersed body of the 2-D flow (:mod:`egress_flow.immersed`); its force and
   pitching moment per unit span come from the flow's pressure and shear and are scaled by the hull
@@ -25,6 +30,7 @@ the world position of the domain's aft bottom corner).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
@@ -36,21 +42,29 @@ from .flow_solver import DiscInput, FlowConfig, FlowSolver, FlowStepResult
 from .hull_geometry import HullShape, circle_submerged_fraction
 from .immersed import RigidBody as ImmersedBody
 from .propeller import OpenWater, disc_loads
-from .rigid_body import VehicleBodies
+from .rigid_body import VehicleBodies, cross
 
 ROTATING_DISC_CM = 0.146  # turbulent rotating disc, both faces (Schlichting sec. 21.3)
 
 
 @dataclass
 class WaterLoads:
-    """What the water does to the bodies over one coupling step (world frame, 3-D)."""
+    """What the water does to the bodies over one coupling step (world frame, 3-D).
+
+    ``hull_reference_acceleration`` is the hull acceleration (generalised speeds 0-5) whose flow
+    reaction the hull force holds, for the implicit added-mass correction; ``step`` is the flow's
+    result of the current window and ``substeps`` the flow sub-steps taken in this coupling step
+    (0 on a window's held steps).
+    """
 
     hull_force: np.ndarray
     hull_torque: np.ndarray
     thrust_force: np.ndarray
     thrust_point: np.ndarray
     wheel_force: np.ndarray
+    hull_reference_acceleration: np.ndarray
     step: FlowStepResult
+    substeps: int
 
 
 class Water:
@@ -81,13 +95,20 @@ class Water:
         self.prop_x = np.asarray(p["propeller.x_m"], dtype=float)
         self.prop_z = np.asarray(p["propeller.z_m"], dtype=float)
         self.r_hub, self.r_tip = p["propeller.hub_radius_m"], p["propeller.tip_radius_m"]
+        self._disc_offset = np.array([self.prop_x.mean(), 0.0, self.prop_z.mean()])  # hull frame
         self.prop_length = p["propeller.axial_length_m"]
+        self.window_steps = p["flow.window_steps"]
+        self.window = self.window_steps * p["sim.dt_s"]
         self.solver = FlowSolver(self.config, [self._immersed(bodies)])
-        A3 = self.solver.probe_added_mass(self._immersed(bodies), p["sim.dt_s"]) * self.beam
+        A3 = self.solver.probe_added_mass(self._immersed(bodies), self.window) * self.beam
         self.added_mass = np.zeros((6, 6))
         self.added_mass[np.ix_([0, 2, 4], [0, 2, 4])] = 0.5 * (A3 + A3.T)  # an added-mass matrix is symmetric
         self.advance_speed = float(bodies.u[0])
         self.prop_wet = 1.0
+        self._steps = 0  # coupling steps taken
+        self._window_u = bodies.u[0:6].copy()  # hull speeds at the start of the last window (first: the initial)
+        self._held: tuple[np.ndarray, np.ndarray, float, np.ndarray, FlowStepResult] | None = None
+        self._eta: tuple[int, np.ndarray, np.ndarray] | None = None  # (flow step count, x, z) outside the hull
 
     # ------------------------------------------------------------------ geometry
     def _immersed(self, b: VehicleBodies) -> ImmersedBody:
@@ -95,29 +116,36 @@ class Water:
         return ImmersedBody("hull", self.polygon, (b.x[0] - self.x0, b.x[2] - self.z0, theta),
                             (b.u[0], b.u[2], b.u[4]))
 
-    def _disc(self, b: VehicleBodies, thrust_per_span: float) -> DiscInput:
+    def _disc_geometry(self, b: VehicleBodies) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """World centre, velocity and thrust axis (unit, in the x-z plane) of the plane's disc."""
         R = b.rotation
-        r = R @ np.array([self.prop_x.mean(), 0.0, self.prop_z.mean()])
-        centre = b.x + r
-        v = b.u[0:3] + np.cross(b.omega_world, r)
-        axis = R[:, 0]
-        norm = np.hypot(axis[0], axis[2])
-        return DiscInput("propellers", (centre[0] - self.x0, centre[2] - self.z0), (axis[0] / norm, axis[2] / norm),
+        r = R @ self._disc_offset
+        axis = np.array([R[0, 0], 0.0, R[2, 0]])
+        return b.x + r, b.u[0:3] + cross(R @ b.u[3:6], r), axis / math.hypot(R[0, 0], R[2, 0])
+
+    def _disc(self, b: VehicleBodies, thrust_per_span: float) -> DiscInput:
+        centre, v, axis = self._disc_geometry(b)
+        return DiscInput("propellers", (centre[0] - self.x0, centre[2] - self.z0), (axis[0], axis[2]),
                          self.r_hub, self.r_tip, thrust_per_span, velocity=(v[0], v[2]), thickness=self.prop_length)
 
     def free_surface_z(self, x_world: np.ndarray, b: VehicleBodies) -> np.ndarray:
-        """World z of the free surface outside the hull (the hull's own columns are bridged linearly)."""
-        g = self.solver.grid
-        xc = g.centres(0)
-        eta = self.solver.free_surface_z(xc)
-        poly = self._immersed(b).world_polygon()
-        hull_x = poly[:, 0].min(), poly[:, 0].max()
-        margin = 2 * g.spacing[0]
-        outside = (xc < hull_x[0] - margin) | (xc > hull_x[1] + margin)
-        keep = outside & np.isfinite(eta)
-        if not keep.any():
+        """World z of the free surface outside the hull (the hull's own columns are bridged linearly).
+
+        The surface is that of the flow's present state; the hull's columns are those it covers at the
+        first call after the flow advanced (the surface moves with the flow only, once per window).
+        """
+        if self._eta is None or self._eta[0] != self.solver.step_count:
+            g = self.solver.grid
+            xc = g.centres(0)
+            eta = self.solver.free_surface_z(xc)
+            poly = self._immersed(b).world_polygon()
+            margin = 2 * g.spacing[0]
+            keep = ((xc < poly[:, 0].min() - margin) | (xc > poly[:, 0].max() + margin)) & np.isfinite(eta)
+            self._eta = (self.solver.step_count, xc[keep], eta[keep])
+        _, xk, etak = self._eta
+        if xk.size == 0:
             return np.full(np.shape(x_world), np.nan)
-        return self.z0 + np.interp(np.asarray(x_world) - self.x0, xc[keep], eta[keep])
+        return self.z0 + np.interp(np.asarray(x_world) - self.x0, xk, etak)
 
     def prop_water_fraction(self) -> np.ndarray:
         """Wetted fraction of each propeller disc (both share the plane's one disc)."""
@@ -130,35 +158,59 @@ class Water:
         cm = ROTATING_DISC_CM * re**-0.2
         return -wet * cm * 0.5 * self.rho * omega * np.abs(omega) * self.radius**5
 
-    def wheel_submerged_fraction(self, b: VehicleBodies) -> np.ndarray:
-        """Submerged fraction of each wheel's circle below the free surface outside the hull."""
-        c = b.wheel_positions()
+    def wheel_submerged_fraction(self, b: VehicleBodies, centres: np.ndarray | None = None) -> np.ndarray:
+        """Submerged fraction of each wheel's circle below the free surface outside the hull
+        (``centres``: the wheel centres of ``b`` when the caller has them)."""
+        c = b.wheel_positions() if centres is None else centres
         depth = self.free_surface_z(c[:, 0], b) - c[:, 2]
         return circle_submerged_fraction(np.where(np.isfinite(depth), depth, -2 * self.radius), self.radius)
 
-    def advance(self, dt: float, b: VehicleBodies, prop_on: np.ndarray, prop_rpm: np.ndarray) -> WaterLoads:
-        """Advance the water by ``dt`` with the bodies as they are at the start of the step."""
+    def advance(self, b: VehicleBodies, prop_on: np.ndarray, prop_rpm: np.ndarray) -> WaterLoads:
+        """The water's loads on the bodies, as they are at the start of a coupling step, over that step.
+
+        At a window's first step the flow is advanced over the window (``flow.window_steps`` coupling
+        steps) with the bodies moving at their present velocities; the hull load (pressure and shear,
+        time-averaged over the window) and the thrust magnitude are then held for the window's steps,
+        the thrust acting along the hull's present x axis at the disc's present position. The wheels'
+        buoyancy and drag are evaluated every step in the window's flow.
+        """
+        substeps = 0
+        if self._steps % self.window_steps == 0:
+            self._advance_window(b, prop_on, prop_rpm)
+            substeps = self._held[4].substeps
+        self._steps += 1
+        hull_force, hull_torque, thrust, accel, res = self._held
+        thrust_force, thrust_point = np.zeros(3), b.x.copy()
+        if res.discs:
+            thrust_point, _, axis = self._disc_geometry(b)
+            thrust_force = thrust * axis
+        return WaterLoads(hull_force, hull_torque, thrust_force, thrust_point, self._wheel_forces(b), accel, res,
+                          substeps)
+
+    def _advance_window(self, b: VehicleBodies, prop_on: np.ndarray, prop_rpm: np.ndarray) -> None:
         n = np.where(np.asarray(prop_on) > 0.5, np.asarray(prop_rpm) / 60.0, 0.0)
         thrusts, _ = disc_loads(self.open_water, n, np.full(n.shape, self.advance_speed), 2 * self.r_tip, self.rho)
         disc = self._disc(b, float(np.sum(thrusts)) / self.beam)
-        res = self.solver.advance(dt, [self._immersed(b)], [disc] if n.size else [])
+        res = self.solver.advance(self.window, [self._immersed(b)], [disc] if n.size else [])
         load = res.loads["hull"]
-        hull_force = self.beam * np.array([load.fx, 0.0, load.fz])
-        hull_torque = self.beam * np.array([0.0, load.my, 0.0])
-        thrust_force, thrust_point = np.zeros(3), b.x.copy()
+        thrust = 0.0
         if res.discs:
             d = res.discs[0]
             self.advance_speed, self.prop_wet = d.advance_speed, d.wet_fraction
-            ax = np.array([disc.axis[0], 0.0, disc.axis[1]])
-            thrust_force = d.applied_thrust_per_span * self.beam * ax
-            thrust_point = np.array([disc.centre[0] + self.x0, b.x[1], disc.centre[1] + self.z0])
-        return WaterLoads(hull_force, hull_torque, thrust_force, thrust_point, self._wheel_forces(b), res)
+            thrust = d.applied_thrust_per_span * self.beam
+        # The flow met the hull's speed change since the last window as a pressure impulse spread over this
+        # window: the reaction to the window's mean acceleration, which the added-mass correction cancels.
+        u = b.u[0:6].copy()
+        accel = (u - self._window_u) / self.window
+        self._window_u = u
+        self._held = (self.beam * np.array([load.fx, 0.0, load.fz]), self.beam * np.array([0.0, load.my, 0.0]),
+                      thrust, accel, res)
 
     def _wheel_forces(self, b: VehicleBodies) -> np.ndarray:
         c, v = b.wheel_positions(), b.wheel_velocities()
-        wet = self.wheel_submerged_fraction(b)
+        wet = self.wheel_submerged_fraction(b, c)
         volume = np.pi * self.radius**2 * self.wheel_width
-        u, w, _ = self.solver.sample(c[:, 0] - self.x0, c[:, 2] - self.z0)
+        u, w = self.solver.velocity_at(c[:, 0] - self.x0, c[:, 2] - self.z0)
         rel = np.column_stack([v[:, 0] - u, np.zeros(len(c)), v[:, 2] - w])
         speed = np.linalg.norm(rel, axis=1, keepdims=True)
         drag = -0.5 * self.rho * self.wheel_cd * (2 * self.radius * self.wheel_width) * wet[:, None] * speed * rel

@@ -24,8 +24,8 @@ PROP_RPM = "prop_rpm"  # per propeller
 
 # Step done (/egress/step_done): statistics of the flow/6DOF step.
 RIGID_ITERATIONS = "rigid_body_iterations"
-FLOW_SUBSTEPS = "flow_substeps"
-FLOW_MAX_CFL = "flow_max_cfl"
+FLOW_SUBSTEPS = "flow_substeps"  # flow sub-steps taken in this coupling step (0 on a flow window's held steps)
+FLOW_MAX_CFL = "flow_max_cfl"  # of the last flow advance
 WATER_VOLUME_DRIFT = "water_volume_drift"  # relative, against the initial water volume and the outlet's net inflow
 HULL_FLOW_FORCE = "hull_flow_force_N"  # world (x, y, z): pressure and shear of the flow on the hull, 3-D
 THRUST_FORCE = "thrust_force_N"  # world (x, y, z): both propellers' thrust on the hull

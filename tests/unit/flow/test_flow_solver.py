@@ -29,8 +29,9 @@ def test_free_surface_and_sampling():
     s = _tank()
     assert s.free_surface_z(np.array([0.3, 1.7])) == pytest.approx([0.63, 0.63], abs=1e-12)
     s.u[:] = 0.7
-    u, w, a = s.sample(np.array([1.0]), np.array([0.2]))
-    assert (u[0], w[0], a[0]) == pytest.approx((0.7, 0.0, 1.0))
+    s.w[:] = -0.2
+    u, w = s.velocity_at(np.array([1.0]), np.array([0.2]))
+    assert (u[0], w[0]) == pytest.approx((0.7, -0.2))
     assert s.alpha_downsampled(2).shape == (10, 5)
 
 

@@ -166,3 +166,32 @@ def test_from_params_refuses_wheel_lists_of_different_lengths():
     p = SCHEMA.validate({"vehicle.wheel_y_m": [1.0, -1.0]})
     with pytest.raises(ValueError, match="same length"):
         VehicleBodies.from_params(p)
+
+
+@pytest.mark.parametrize("window", [5, 10])
+def test_added_mass_correction_over_a_flow_window(window):
+    """A flow advanced once per window of N steps: its reaction F = F0 - A a_w to the window's mean
+    acceleration a_w = (v_j - v_j-1) / (N h) is held over the window. With a_w as the reference
+    acceleration the body takes F0 / (m + A); with the last step's acceleration instead it does not."""
+    m, A, F0, h = 100.0, 500.0, 60.0, 0.002
+    added = np.zeros((6, 6))
+    added[2, 2] = A
+
+    def run(reference: bool) -> np.ndarray:
+        b = VehicleBodies(m, [10.0, 10.0, 10.0], gravity=(0, 0, 0))
+        b.set_state([0, 0, 0], [1, 0, 0, 0], [0, 0, 0], [0, 0, 0])
+        v_prev, acc = 0.0, []
+        for k in range(60 * window):
+            if k % window == 0:
+                a_w = np.zeros(6)
+                a_w[2] = (b.u[2] - v_prev) / (window * h)
+                v_prev = b.u[2]
+                flow = np.array([0.0, 0.0, F0 - A * a_w[2]])
+            b.step(h, Loads(hull_forces=[(flow, b.x.copy())], hull_added_mass=added,
+                            hull_reference_acceleration=a_w if reference else None))
+            acc.append(b.hull_acceleration[2])
+        return np.array(acc)
+
+    np.testing.assert_allclose(run(True)[-10 * window:], F0 / (m + A), rtol=1e-6)
+    wrong = run(False)[-10 * window:]
+    assert not np.allclose(wrong, F0 / (m + A), rtol=0.1)

@@ -33,7 +33,7 @@ PARAMS += [
     Param("flow.cfl", "double", 0.45, "-", "advective Courant-number limit of the flow sub-steps (per axis)",
           "split geometric VOF (Weymouth & Yue 2010) is bounded up to 0.5; 0.45 leaves a margin", _FLOW,
           min=0.01, max=0.5),
-    Param("flow.max_substeps", "integer", 200, "-", "sub-steps allowed in one coupling step before a blow-up is declared",
+    Param("flow.max_substeps", "integer", 200, "-", "sub-steps allowed in one flow advance (a coupling step or a flow window) before a blow-up is declared",
           "a 2 ms step at 0.25 m cells needs one sub-step up to 56 m/s; 200 means velocities far beyond physical", _FLOW,
           min=1, max=100000),
     Param("flow.water.density", "double", 999.98, "kg/m^3", "water density", _T1_FLOW, ("flow", "vehicle"),
@@ -166,6 +166,11 @@ PARAMS += [
     Param("flow.wheel.drag_coefficient", "double", 1.0, "-", "drag coefficient of a wheel on its frontal area 2 R_w b",
           "a tyre broadside to the flow is a short cylinder: Hoerner's Fluid-Dynamic Drag gives 0.6-1.2 for "
           "length/diameter 0.3-1; 1.0 is the middle", ("flow",), min=0.0, max=5.0),
+    Param("flow.window_steps", "integer", 1, "-",
+          "coupling steps per flow advance (the flow window; its hull load and thrust are held over it)",
+          "1: the flow advances within every coupling step, as issue 4 specifies; 10 swims 2.4x faster on the "
+          "default grid with the 5 mph swim's speed 2 % lower and thrust 8 % higher (docs/flow.md, 'Flow window')",
+          ("flow",), min=1, max=1000),
     Param("flow.telemetry_every_steps", "integer", 50, "-",
           "coupling steps between two flow-telemetry messages (free surface, down-sampled water fraction)",
           "10 Hz at the 2 ms step: enough to watch the free surface, a small share of the bag", ("flow",),

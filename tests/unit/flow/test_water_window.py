@@ -1,0 +1,72 @@
+"""The water's flow window (flow.window_steps): the flow advances once per window, its loads are held."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from egress_flow.rigid_body import VehicleBodies, quat_about_axis
+from egress_flow.water import Water
+from egress_msgs_py.params import SCHEMA, read_scenario
+
+WINDOW = 3
+SWIM = Path(__file__).resolve().parents[3] / "scenarios" / "swim_5mph.yaml"
+
+
+@pytest.fixture(scope="module")
+def afloat():
+    values = read_scenario(SWIM)
+    values.update({"flow.window_steps": WINDOW, "init.speed_mps": 0.0})
+    p = SCHEMA.validate(values)
+    bodies = VehicleBodies.from_params(p)
+    return p, bodies, Water(p, bodies)
+
+
+def test_the_flow_advances_once_per_window_and_its_hull_load_is_held(afloat):
+    p, bodies, water = afloat
+    dt = p["sim.dt_s"]
+    on, rpm = np.ones(2), np.full(2, p["propeller.speed_rpm"])
+    steps = [water.advance(bodies, on, rpm) for _ in range(2 * WINDOW)]
+    assert [s.substeps > 0 for s in steps] == [True, False, False] * 2
+    assert water.solver.time == pytest.approx(2 * WINDOW * dt, rel=1e-12)
+    first, held = steps[0], steps[1:WINDOW]
+    for s in held:
+        assert s.step is first.step
+        np.testing.assert_array_equal(s.hull_force, first.hull_force)
+        np.testing.assert_array_equal(s.hull_torque, first.hull_torque)
+    # The next window's load is the flow's new one.
+    assert not np.array_equal(steps[WINDOW].hull_force, first.hull_force)
+    assert first.hull_force[2] > 0.5 * 9.81 * p["vehicle.hull_mass_kg"]  # the pressure carries the hull
+
+
+def test_held_thrust_follows_the_hull_and_the_reference_acceleration_is_the_windows(afloat):
+    p, bodies, water = afloat
+    on, rpm = np.ones(2), np.full(2, p["propeller.speed_rpm"])
+    while water._steps % WINDOW:  # to the start of a window
+        water.advance(bodies, on, rpm)
+    u_start = bodies.u[0:6].copy()
+    start = water.advance(bodies, on, rpm)
+    thrust = np.linalg.norm(start.thrust_force)
+    assert thrust > 1e3
+    # Pitch the hull 5 deg bow up and speed it up by 0.1 m/s inside the window: the held thrust keeps its
+    # magnitude and turns with the hull's x axis, and acts at the disc's new position.
+    x, q, u = bodies.x.copy(), bodies.q.copy(), bodies.u.copy()
+    bodies.q = quat_about_axis(np.array([0.0, 1.0, 0.0]), np.radians(-5.0))
+    bodies.u = u.copy()
+    bodies.u[0] += 0.1
+    s = water.advance(bodies, on, rpm)
+    assert np.linalg.norm(s.thrust_force) == pytest.approx(thrust, rel=1e-12)
+    axis = bodies.rotation[:, 0]
+    np.testing.assert_allclose(s.thrust_force / thrust, axis, atol=1e-12)
+    offset = bodies.rotation @ np.array([np.mean(p["propeller.x_m"]), 0.0, np.mean(p["propeller.z_m"])])
+    np.testing.assert_allclose(s.thrust_point, bodies.x + offset, atol=1e-12)
+    np.testing.assert_array_equal(s.hull_reference_acceleration, start.hull_reference_acceleration)
+    bodies.q = q  # back to the flow's attitude (a 5 deg jump would cut through cells); the speed-up stays
+    while water._steps % WINDOW:
+        water.advance(bodies, on, rpm)
+    nxt = water.advance(bodies, on, rpm)
+    window = WINDOW * p["sim.dt_s"]
+    np.testing.assert_allclose(nxt.hull_reference_acceleration, (bodies.u[0:6] - u_start) / window, atol=1e-9)
+    bodies.x, bodies.u = x, u

@@ -104,7 +104,8 @@ class FlowNode(ContractNode):
             stats = {telemetry.FLOW_SUBSTEPS: np.array([float(wl.substeps)]),
                      telemetry.FLOW_MAX_CFL: np.array([r.max_cfl]),
                      telemetry.WATER_VOLUME_DRIFT: np.array([r.volume_drift]),
-                     telemetry.HULL_FLOW_FORCE: wl.hull_force, telemetry.THRUST_FORCE: wl.thrust_force}
+                     telemetry.HULL_FLOW_FORCE: wl.hull_force, telemetry.THRUST_FORCE: wl.thrust_force,
+                     telemetry.PROP_SHAFT_TORQUE: wl.shaft_torque}
         self.bodies.step(self.dt, loads)
         if self.water is not None:
             wet = self.water.wheel_submerged_fraction(self.bodies)

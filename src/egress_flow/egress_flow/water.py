@@ -17,7 +17,9 @@ the flow of the window. One step per window is the flow advanced within each cou
 * the two propellers (Table 1: side by side at one x and z) are one actuator disc of the plane
   carrying both thrusts per unit span, T = K_T(J) ρ n² D⁴ each at the advance speed the flow
   samples ahead of the disc (:mod:`egress_flow.propeller`); the thrust the water takes (scaled by
-  the disc's wetted fraction) acts on the hull at the disc centre along the hull's x axis;
+  the disc's wetted fraction) acts on the hull at the disc centre along the hull's x axis. Each
+  shaft torque Q = K_Q(J) ρ n² D⁵ (scaled alike) reacts on the hull as -s Q about its x axis, s = +1
+  for a right-handed propeller (``propeller.rotation``); its swirl has no counterpart in the plane;
 * the wheels are not part of the grid (in 3-D they sit beside the hull in flooded wells): each gets
   the buoyancy of its submerged part, ρ g V_sub with V = π R_w² b, below the free surface outside
   the hull, a drag ½ ρ C_d (2 R_w b) |v_r| v_r against the local flow, and the flow torque T_F on its
@@ -52,7 +54,8 @@ class WaterLoads:
     """What the water does to the bodies over one coupling step (world frame, 3-D).
 
     ``hull_reference_acceleration`` is the hull acceleration (generalised speeds 0-5) whose flow
-    reaction the hull force holds, for the implicit added-mass correction; ``step`` is the flow's
+    reaction the hull force holds, for the implicit added-mass correction; ``shaft_torque`` each
+    propeller's torque (N m, wetted share; its reaction is in ``hull_torque``); ``step`` is the flow's
     result of the current window and ``substeps`` the flow sub-steps taken in this coupling step
     (0 on a window's held steps).
     """
@@ -63,6 +66,7 @@ class WaterLoads:
     thrust_point: np.ndarray
     wheel_force: np.ndarray
     hull_reference_acceleration: np.ndarray
+    shaft_torque: np.ndarray
     step: FlowStepResult
     substeps: int
 
@@ -96,6 +100,7 @@ class Water:
         self.prop_z = np.asarray(p["propeller.z_m"], dtype=float)
         self.r_hub, self.r_tip = p["propeller.hub_radius_m"], p["propeller.tip_radius_m"]
         self._disc_offset = np.array([self.prop_x.mean(), 0.0, self.prop_z.mean()])  # hull frame
+        self.prop_sense = np.array([1.0 if hand == "right" else -1.0 for hand in p["propeller.rotation"]])
         self.prop_length = p["propeller.axial_length_m"]
         self.window_steps = p["flow.window_steps"]
         self.window = self.window_steps * p["sim.dt_s"]
@@ -107,7 +112,7 @@ class Water:
         self.prop_wet = 1.0
         self._steps = 0  # coupling steps taken
         self._window_u = bodies.u[0:6].copy()  # hull speeds at the start of the last window (first: the initial)
-        self._held: tuple[np.ndarray, np.ndarray, float, np.ndarray, FlowStepResult] | None = None
+        self._held: tuple[np.ndarray, np.ndarray, float, np.ndarray, np.ndarray, FlowStepResult] | None = None
         self._eta: tuple[int, np.ndarray, np.ndarray] | None = None  # (flow step count, x, z) outside the hull
 
     # ------------------------------------------------------------------ geometry
@@ -170,41 +175,45 @@ class Water:
 
         At a window's first step the flow is advanced over the window (``flow.window_steps`` coupling
         steps) with the bodies moving at their present velocities; the hull load (pressure and shear,
-        time-averaged over the window) and the thrust magnitude are then held for the window's steps,
-        the thrust acting along the hull's present x axis at the disc's present position. The wheels'
-        buoyancy and drag are evaluated every step in the window's flow.
+        time-averaged over the window), the thrust and the shaft torques are then held for the window's
+        steps, the thrust acting along the hull's present x axis at the disc's present position and the
+        torques' reaction about that axis. The wheels' buoyancy and drag are evaluated every step in the
+        window's flow.
         """
         substeps = 0
         if self._steps % self.window_steps == 0:
             self._advance_window(b, prop_on, prop_rpm)
-            substeps = self._held[4].substeps
+            substeps = self._held[5].substeps
         self._steps += 1
-        hull_force, hull_torque, thrust, accel, res = self._held
+        hull_force, hull_torque, thrust, torques, accel, res = self._held
         thrust_force, thrust_point = np.zeros(3), b.x.copy()
         if res.discs:
             thrust_point, _, axis = self._disc_geometry(b)
             thrust_force = thrust * axis
-        return WaterLoads(hull_force, hull_torque, thrust_force, thrust_point, self._wheel_forces(b), accel, res,
-                          substeps)
+            hull_torque = hull_torque - float(self.prop_sense @ torques) * b.rotation[:, 0]
+        return WaterLoads(hull_force, hull_torque, thrust_force, thrust_point, self._wheel_forces(b), accel, torques,
+                          res, substeps)
 
     def _advance_window(self, b: VehicleBodies, prop_on: np.ndarray, prop_rpm: np.ndarray) -> None:
         n = np.where(np.asarray(prop_on) > 0.5, np.asarray(prop_rpm) / 60.0, 0.0)
-        thrusts, _ = disc_loads(self.open_water, n, np.full(n.shape, self.advance_speed), 2 * self.r_tip, self.rho)
+        thrusts, open_torques = disc_loads(self.open_water, n, np.full(n.shape, self.advance_speed), 2 * self.r_tip,
+                                           self.rho)
         disc = self._disc(b, float(np.sum(thrusts)) / self.beam)
         res = self.solver.advance(self.window, [self._immersed(b)], [disc] if n.size else [])
         load = res.loads["hull"]
-        thrust = 0.0
+        thrust, torques = 0.0, np.zeros(n.shape)
         if res.discs:
             d = res.discs[0]
             self.advance_speed, self.prop_wet = d.advance_speed, d.wet_fraction
             thrust = d.applied_thrust_per_span * self.beam
+            torques = d.wet_fraction * open_torques  # what the water takes, as for the thrust
         # The flow met the hull's speed change since the last window as a pressure impulse spread over this
         # window: the reaction to the window's mean acceleration, which the added-mass correction cancels.
         u = b.u[0:6].copy()
         accel = (u - self._window_u) / self.window
         self._window_u = u
         self._held = (self.beam * np.array([load.fx, 0.0, load.fz]), self.beam * np.array([0.0, load.my, 0.0]),
-                      thrust, accel, res)
+                      thrust, torques, accel, res)
 
     def _wheel_forces(self, b: VehicleBodies) -> np.ndarray:
         c, v = b.wheel_positions(), b.wheel_velocities()

@@ -70,3 +70,22 @@ def test_held_thrust_follows_the_hull_and_the_reference_acceleration_is_the_wind
     window = WINDOW * p["sim.dt_s"]
     np.testing.assert_allclose(nxt.hull_reference_acceleration, (bodies.u[0:6] - u_start) / window, atol=1e-9)
     bodies.x, bodies.u = x, u
+
+
+@pytest.mark.parametrize("hands, sense", [(["left", "right"], 0.0), (["right", "right"], 2.0), (["left", "left"], -2.0)])
+def test_shaft_torques_react_on_the_hull_about_its_x_axis(hands, sense):
+    """Q = K_Q(J) rho n^2 D^5 per propeller, times the wetted fraction, reacts as -s Q about the hull's x axis."""
+    values = read_scenario(SWIM)
+    values.update({"propeller.rotation": hands, "init.speed_mps": 0.0, "init.hull_pitch_deg": -3.0})
+    p = SCHEMA.validate(values)
+    bodies = VehicleBodies.from_params(p)
+    water = Water(p, bodies)
+    rpm = p["propeller.speed_rpm"]
+    out = water.advance(bodies, np.ones(2), np.full(2, rpm))
+    n, d = rpm / 60.0, 2 * p["propeller.tip_radius_m"]
+    # the first advance uses the initial advance speed (at rest: J = 0)
+    q = water.open_water.kq(0.0) * p["flow.water.density"] * n**2 * d**5 * out.step.discs[0].wet_fraction
+    np.testing.assert_allclose(out.shaft_torque, [q, q], rtol=1e-12)
+    assert q > 500.0  # a B4-70 at 2000 rpm in bollard pull absorbs kilonewton-metres
+    roll = out.hull_torque - np.array([0.0, out.step.loads["hull"].my * p["hull.beam_m"], 0.0])
+    np.testing.assert_allclose(roll, -sense * q * bodies.rotation[:, 0], atol=1e-9 * q)

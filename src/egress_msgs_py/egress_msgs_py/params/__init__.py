@@ -84,7 +84,7 @@ class Param:
             hi = "inf" if self.max is None else f"{self.max:g}"
             parts.append(f"in [{lo}, {hi}]" + (f" {self.unit}" if self.unit not in ("-", "") else ""))
         if self.choices:
-            parts.append("one of " + ", ".join(self.choices))
+            parts.append(("each " if self.kind.endswith("_array") else "") + "one of " + ", ".join(self.choices))
         return " ".join(parts)
 
     def _fail(self, value: Any) -> ParameterError:

@@ -114,6 +114,11 @@ PARAMS += [
     Param("propeller.z_m", "double_array", [_PROP_Z, _PROP_Z], "m", "disc centre z in the hull frame (port, starboard)",
           _T1 + ": -450 mm from the datum, which is 73.6 mm above the hull CG", ("flow", "vehicle"),
           min=-50.0, max=50.0, length=2),
+    Param("propeller.rotation", "string_array", ["left", "right"], "-",
+          "hand of each propeller (port, starboard): right turns clockwise seen from astern, about the hull's +x axis",
+          "not in the paper: outward-turning twin screws, the usual twin-screw arrangement, whose shaft-torque "
+          "reactions on the hull cancel; two of one hand roll the hull by their summed torque", ("flow",),
+          choices=("left", "right"), length=2),
     Param("propeller.reynolds_correction", "bool", True, "-",
           "add the B-series Reynolds-number correction for the blade Reynolds number at 0.75 R",
           "the full-scale Rn at 0.75 R is 3.8e6 at 2000 rpm (chord 0.163 m), above the polynomials' 2e6; "

@@ -100,6 +100,7 @@ class FlowNode(ContractNode):
             loads.wheel_force = loads.wheel_force + wl.wheel_force
             loads.hull_added_mass = self.water.added_mass
             loads.hull_reference_acceleration = wl.hull_reference_acceleration
+            loads.wheel_added_mass = wl.wheel_added_mass
             r = wl.step
             stats = {telemetry.FLOW_SUBSTEPS: np.array([float(wl.substeps)]),
                      telemetry.FLOW_MAX_CFL: np.array([r.max_cfl]),

@@ -153,6 +153,10 @@ class Loads:
             body light against the water it moves.
         hull_reference_acceleration: u̇_ref, (6,): the acceleration whose reaction the flow's hull
             force holds; None for the previous step's (a flow advanced with every step).
+        wheel_added_mass: (n,) added mass of each wheel for its translation normal to its axle (the
+            hull's y axis), kg, or None. The wheels are not in the flow, so no flow force holds its
+            reaction: it is extra inertia Σ a_i J_iᵀ P_i J_i (P_i the projector normal to the axle),
+            integrated implicitly; the force of a changing a_i (ȧ_i v_i) is not modelled.
     """
 
     hull_forces: list[tuple[np.ndarray, np.ndarray]] = field(default_factory=list)
@@ -166,6 +170,7 @@ class Loads:
     travel_damping: np.ndarray | None = None
     hull_added_mass: np.ndarray | None = None
     hull_reference_acceleration: np.ndarray | None = None
+    wheel_added_mass: np.ndarray | None = None
 
     @classmethod
     def from_vehicle(cls, vl: VehicleLoads) -> "Loads":
@@ -371,6 +376,21 @@ class VehicleBodies:
             M[6:, 3:6] = M[3:6, 6:].T
         return M
 
+    def _wheel_added_mass_matrix(self, R: np.ndarray, rho: np.ndarray, added: np.ndarray) -> np.ndarray:
+        """Σ a_i J_iᵀ P J_i: wheel added masses a_i (n,) for translation normal to the axle (world
+        projector P = I - (R e_y)(R e_y)ᵀ), with the wheel Jacobians J_i = [I, -R [ρ_i]×, R e_x, R e_z]
+        formed explicitly (only with water on)."""
+        n = self.n
+        J = np.zeros((n, 3, self.dof))
+        J[:, :, 0:3] = np.eye(3)
+        J[:, :, 3:6] = -R @ np.array([skew(r) for r in rho])
+        cols = 6 + 2 * np.arange(n)
+        J[np.arange(n), :, cols] = R[:, 0]
+        J[np.arange(n), :, cols + 1] = R[:, 2]
+        axle = R[:, 1]
+        PJ = J - axle[None, :, None] * np.einsum("j,ijk->ik", axle, J)[:, None, :]
+        return np.einsum("i,ijk,ijl->kl", added, PJ, PJ)
+
     def _generalised_forces(self, R: np.ndarray, rho: np.ndarray, u: np.ndarray, held: "_HeldLoads") -> np.ndarray:
         """Q - c(q, u): active forces less the gyroscopic and Coriolis/centripetal inertia forces.
 
@@ -434,6 +454,8 @@ class VehicleBodies:
             K_lin[0:6, 0:6] += loads.hull_added_mass
             ref = self.hull_acceleration if loads.hull_reference_acceleration is None else loads.hull_reference_acceleration
             rhs_lin[0:6] += h * loads.hull_added_mass @ ref
+        if loads.wheel_added_mass is not None and self.n:
+            K_lin += self._wheel_added_mass_matrix(R0, self._rho(s0), np.asarray(loads.wheel_added_mass, dtype=float))
         held = _HeldLoads.of(loads, self)
         du = self._du_last.copy()  # the last step's change: a start closer to the fixed point than 0
         change_prev = 0.0

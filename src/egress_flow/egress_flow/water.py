@@ -22,8 +22,11 @@ the flow of the window. One step per window is the flow advanced within each cou
   for a right-handed propeller (``propeller.rotation``); its swirl has no counterpart in the plane;
 * the wheels are not part of the grid (in 3-D they sit beside the hull in flooded wells): each gets
   the buoyancy of its submerged part, ρ g V_sub with V = π R_w² b, below the free surface outside
-  the hull, a drag ½ ρ C_d (2 R_w b) |v_r| v_r against the local flow, and the flow torque T_F on its
-  spin, a rotating-disc moment T_F = -C_M ½ ρ ω|ω| R_w⁵ with the turbulent C_M = 0.146 Re^(-1/5),
+  the hull, a drag ½ ρ C_d (2 R_w b) |v_r| v_r against the local flow, the added mass ρ π R_w² b
+  of a circular cylinder in potential flow (ρ π R² per unit length; Newman, *Marine Hydrodynamics*,
+  1977, ch. 4) for its translation normal to the axle, each times the submerged fraction (the
+  rigid-body core integrates the added mass implicitly), and the flow torque T_F on its spin, a
+  rotating-disc moment T_F = -C_M ½ ρ ω|ω| R_w⁵ with the turbulent C_M = 0.146 Re^(-1/5),
   Re = ω R_w² / ν (Schlichting, *Boundary-Layer Theory*, 8th ed., sec. 21.3), for the vehicle node.
 
 World and flow coordinates differ by the domain origin (``flow.domain.x0_m``, ``flow.domain.z0_m``:
@@ -55,7 +58,8 @@ class WaterLoads:
 
     ``hull_reference_acceleration`` is the hull acceleration (generalised speeds 0-5) whose flow
     reaction the hull force holds, for the implicit added-mass correction; ``shaft_torque`` each
-    propeller's torque (N m, wetted share; its reaction is in ``hull_torque``); ``step`` is the flow's
+    propeller's torque (N m, wetted share; its reaction is in ``hull_torque``); ``wheel_added_mass``
+    each wheel's added mass (kg) for its translation normal to the axle; ``step`` is the flow's
     result of the current window and ``substeps`` the flow sub-steps taken in this coupling step
     (0 on a window's held steps).
     """
@@ -66,6 +70,7 @@ class WaterLoads:
     thrust_point: np.ndarray
     wheel_force: np.ndarray
     hull_reference_acceleration: np.ndarray
+    wheel_added_mass: np.ndarray
     shaft_torque: np.ndarray
     step: FlowStepResult
     substeps: int
@@ -191,8 +196,9 @@ class Water:
             thrust_point, _, axis = self._disc_geometry(b)
             thrust_force = thrust * axis
             hull_torque = hull_torque - float(self.prop_sense @ torques) * b.rotation[:, 0]
-        return WaterLoads(hull_force, hull_torque, thrust_force, thrust_point, self._wheel_forces(b), accel, torques,
-                          res, substeps)
+        wheel_force, wheel_added_mass = self._wheel_loads(b)
+        return WaterLoads(hull_force, hull_torque, thrust_force, thrust_point, wheel_force, accel, wheel_added_mass,
+                          torques, res, substeps)
 
     def _advance_window(self, b: VehicleBodies, prop_on: np.ndarray, prop_rpm: np.ndarray) -> None:
         n = np.where(np.asarray(prop_on) > 0.5, np.asarray(prop_rpm) / 60.0, 0.0)
@@ -215,7 +221,8 @@ class Water:
         self._held = (self.beam * np.array([load.fx, 0.0, load.fz]), self.beam * np.array([0.0, load.my, 0.0]),
                       thrust, torques, accel, res)
 
-    def _wheel_forces(self, b: VehicleBodies) -> np.ndarray:
+    def _wheel_loads(self, b: VehicleBodies) -> tuple[np.ndarray, np.ndarray]:
+        """Buoyancy plus drag at each wheel centre (n, 3), and each wheel's added mass (n,)."""
         c, v = b.wheel_positions(), b.wheel_velocities()
         wet = self.wheel_submerged_fraction(b, c)
         volume = np.pi * self.radius**2 * self.wheel_width
@@ -225,4 +232,4 @@ class Water:
         drag = -0.5 * self.rho * self.wheel_cd * (2 * self.radius * self.wheel_width) * wet[:, None] * speed * rel
         buoyancy = np.zeros_like(c)
         buoyancy[:, 2] = self.rho * self.g * volume * wet
-        return buoyancy + drag
+        return buoyancy + drag, self.rho * volume * wet

@@ -39,6 +39,11 @@ def test_the_flow_advances_once_per_window_and_its_hull_load_is_held(afloat):
     # The next window's load is the flow's new one.
     assert not np.array_equal(steps[WINDOW].hull_force, first.hull_force)
     assert first.hull_force[2] > 0.5 * 9.81 * p["vehicle.hull_mass_kg"]  # the pressure carries the hull
+    # Each wheel's added mass is that of a circular cylinder, rho pi R^2 b, times its submerged fraction.
+    wet = water.wheel_submerged_fraction(bodies)
+    cylinder = p["flow.water.density"] * np.pi * p["vehicle.wheel_radius_m"] ** 2 * p["hull.wheel_width_m"]
+    assert wet.min() > 0.5 and cylinder == pytest.approx(567.0, rel=0.01)
+    np.testing.assert_allclose(steps[-1].wheel_added_mass, cylinder * wet, rtol=1e-12)
 
 
 def test_held_thrust_follows_the_hull_and_the_reference_acceleration_is_the_windows(afloat):

@@ -195,3 +195,24 @@ def test_added_mass_correction_over_a_flow_window(window):
     np.testing.assert_allclose(run(True)[-10 * window:], F0 / (m + A), rtol=1e-6)
     wrong = run(False)[-10 * window:]
     assert not np.allclose(wrong, F0 / (m + A), rtol=0.1)
+
+
+def test_wheel_added_mass_acts_normal_to_the_axle_only():
+    """A free wheel on a free travel: a force normal to the axle accelerates it by F / (m + a) and passes
+    nothing to the hull; a force along the axle (no travel coordinate) changes the vehicle's momentum by
+    F h with no added mass in it."""
+    M, m, a, F, h = 1000.0, 100.0, 300.0, 50.0, 1e-4
+
+    def pushed(direction: str) -> VehicleBodies:
+        b = VehicleBodies(M, [100.0, 100.0, 100.0], m, [1.0, 1.0, 1.0], [[0.0, 0.0, -1.0]], gravity=(0, 0, 0))
+        b.set_state([0, 0, 0], quat_about_axis(np.array([0.0, 1.0, 0.0]), 0.3), [0, 0, 0], [0, 0, 0])
+        axis = {"x": 0, "y": 1, "z": 2}[direction]
+        b.step(h, Loads(wheel_force=F * b.rotation[:, axis][None, :], wheel_added_mass=np.array([a])))
+        return b
+
+    for direction, travel in (("x", 6), ("z", 7)):  # the pitched hull's x and z axes: the two travels
+        b = pushed(direction)
+        assert b.u[travel] / h == pytest.approx(F / (m + a), rel=1e-6)
+        assert np.allclose(b.u[0:6], 0.0, atol=1e-12)
+    b = pushed("y")
+    np.testing.assert_allclose(b.linear_momentum(), F * h * b.rotation[:, 1], rtol=1e-6, atol=1e-10)

@@ -1,7 +1,7 @@
 """Outcome evaluators: what a scenario reports in summary.json's ``outcome`` (pure Python, no ROS).
 
-An evaluator sees the decoded body states and vehicle telemetry of every step
-and says when the outcome is decided (the run may then stop early).
+An evaluator sees the decoded payloads (body states, vehicle telemetry, step-done statistics) of
+every step and says when the outcome is decided (the run may then stop early).
 """
 
 from __future__ import annotations
@@ -89,7 +89,9 @@ class RampClimb(Outcome):
         super().__init__(params)
         from egress_vehicle.substrate import Substrate
 
-        self.ramp = Substrate.from_params(params)
+        self.ramp = r = Substrate.from_params(params)
+        self.slope_length = r.height / np.sin(r.angle_rad) if r.angle_rad else 0.0
+        self._cos = np.cos(r.angle_rad)
         self.slide_back = params["outcome.slide_back_speed_mps"]
         self.climbed: bool | None = None
         self.t_s = 0.0
@@ -102,20 +104,20 @@ class RampClimb(Outcome):
         r = self.ramp
         if x <= r.foot_x or r.angle_rad == 0.0:
             return x - r.foot_x
-        slope_len = r.height / np.sin(r.angle_rad)
         if x <= r.inflection_x:
-            return (x - r.foot_x) / np.cos(r.angle_rad)
-        return slope_len + (x - r.inflection_x)
+            return (x - r.foot_x) / self._cos
+        return self.slope_length + (x - r.inflection_x)
 
     def update(self, t_s: float, states: BodyStates, tel: Channels, done: Channels) -> bool:
         self.t_s = t_s
-        front_x = float(np.max(states.wheel_position[:, 0]))
+        wheel_x = states.wheel_position[:, 0]
+        front_x = float(wheel_x.max())
         speed = float(states.hull_velocity[0])
         self.max_extent = max(self.max_extent, self.extent(front_x))
         self.min_speed = min(self.min_speed, speed)
         if tm.SLIP in tel.values and tel.values[tm.SLIP].size:
-            self.peak_slip = max(self.peak_slip, float(np.max(np.abs(tel.values[tm.SLIP]))))
-        if np.all(states.wheel_position[:, 0] > self.ramp.inflection_x) and speed > 0.0:
+            self.peak_slip = max(self.peak_slip, float(np.abs(tel.values[tm.SLIP]).max()))
+        if (wheel_x > self.ramp.inflection_x).all() and speed > 0.0:
             self.climbed = True
         elif front_x > self.ramp.foot_x and speed < -self.slide_back:
             self.climbed = False
@@ -130,7 +132,7 @@ class RampClimb(Outcome):
             "min_speed_mps": float(self.min_speed),
             "peak_wheel_slip": self.peak_slip,
             "ramp_angle_deg": float(np.degrees(self.ramp.angle_rad)),
-            "slope_length_m": float(self.ramp.height / np.sin(self.ramp.angle_rad)) if self.ramp.angle_rad else 0.0,
+            "slope_length_m": float(self.slope_length),
         }
 
 

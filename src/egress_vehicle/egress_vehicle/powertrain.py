@@ -85,7 +85,7 @@ class Powertrain:
 
     def available_torque(self, v_eq: Array) -> Array:
         """T_AP,i for each wheel's equivalent speed (scaled by ``powertrain.torque_scale``), N m."""
-        v = np.clip(np.asarray(v_eq, dtype=float), 0.0, self.v_max)
+        v = np.minimum(np.maximum(np.asarray(v_eq, dtype=float), 0.0), self.v_max)
         force = np.maximum(polyval(v, self.c_apf), 0.0)
         return self.scale * force / self.n * self.rolling_radius
 
@@ -109,11 +109,11 @@ class Powertrain:
         """
         omega0 = np.asarray(omega0, dtype=float)
         n = self.n
-        total = float(np.sum(self.available_torque(omega0 * self.rolling_radius)))
+        total = float(self.available_torque(omega0 * self.rolling_radius).sum())
         powered = omega0 <= self.omega_lim
         if self.rule == "printed":
             powered &= slip0 >= self.target_slip
-        cap = min(self.omega_lim, float(np.min(self.target_omega(u)))) if self.rule == "limit" else np.inf
+        cap = min(self.omega_lim, float(self.target_omega(u).min())) if self.rule == "limit" else np.inf
         torque = np.zeros(n)
         alone = ~powered  # wheels integrated on their own, with the torque in ``torque``
         omega_group = 0.0
@@ -121,16 +121,17 @@ class Powertrain:
             group = ~alone
             if not group.any():
                 break
-            budget = total - float(np.sum(torque[alone & powered]))
-            omega_group = self._solve_group(group, omega0, budget, cap, flow_torque, dt, tractive_torque_of, bound)
-            need = self.inertia * (omega_group - omega0) / dt - flow_torque + tractive_torque_of(omega_group)
+            budget = total - float(torque[alone & powered].sum())
+            omega_group, t_t = self._solve_group(group, omega0, budget, cap, flow_torque, dt, tractive_torque_of,
+                                                 bound)
+            need = self.inertia * (omega_group - omega0) / dt - flow_torque + t_t
             over = group & (np.abs(need) > self.ratio_limit * total)
             torque = np.where(group, need, torque)
             if not over.any():
                 break
             torque = np.where(over, np.sign(need) * self.ratio_limit * total, torque)
             alone |= over
-            capped_sum = float(np.sum(torque[alone & powered]))
+            capped_sum = float(torque[alone & powered].sum())
             if capped_sum > total:  # more than 1/ratio wheels at the limit: share the total among them
                 torque = np.where(alone & powered, torque * total / capped_sum, torque)
         omega = np.full(n, omega_group)
@@ -143,24 +144,32 @@ class Powertrain:
         return SpinUpdate(omega=omega, torque=np.where(powered, torque, 0.0), available=total)
 
     def _solve_group(self, group: Array, omega0: Array, budget: float, cap: float, flow_torque: Array,
-                     dt: float, tractive_torque_of: Callable[[Array], Array], bound: Array) -> float:
-        """Common spin rate of the locked ``group`` under a total torque <= ``budget`` (>= 0 under a cap)."""
+                     dt: float, tractive_torque_of: Callable[[Array], Array], bound: Array) -> tuple[float, Array]:
+        """Common spin rate of the locked ``group`` under a total torque <= ``budget`` (>= 0 under a cap),
+        and T_T of every wheel at that rate."""
         i_sum = self.inertia * float(np.count_nonzero(group))
-        mean0 = float(np.mean(omega0[group]))
-        flow = float(np.sum(flow_torque[group]))
+        mean0 = float(omega0[group].mean())
+        flow = float(flow_torque[group].sum())
+        group_bound = float(bound[group].sum())
         member = group.astype(float)
+        last: dict[float, Array] = {}  # the latest evaluation; each way out below ends at the rate evaluated last
 
         def group_torque(w: float) -> float:
-            return float(tractive_torque_of(w) @ member)
+            last.clear()
+            last[w] = t_t = tractive_torque_of(w)
+            return float(t_t @ member)
 
         def solve(t: float) -> float:
-            return implicit_spin_one(mean0, dt, i_sum, t + flow, group_torque, float(np.sum(bound[group])))
+            return implicit_spin_one(mean0, dt, i_sum, t + flow, group_torque, group_bound)
+
+        def with_torque(w: float) -> tuple[float, Array]:
+            return w, last[w] if w in last else tractive_torque_of(w)
 
         omega = solve(budget)
         if omega <= cap:
-            return omega
+            return with_torque(omega)
         needed = i_sum * (cap - mean0) / dt - flow + group_torque(cap)
-        return cap if needed >= 0.0 else solve(0.0)
+        return with_torque(cap if needed >= 0.0 else solve(0.0))
 
 
 def _scatter(base: Array, mask: Array, values: Array) -> Array:

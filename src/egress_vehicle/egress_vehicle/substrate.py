@@ -40,6 +40,7 @@ direction are continuous in the wheel position.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any, Mapping
 
 import numpy as np
@@ -65,7 +66,7 @@ class Contact:
 
 
 def _smoothstep(u: np.ndarray) -> np.ndarray:
-    u = np.clip(u, 0.0, 1.0)
+    u = np.minimum(np.maximum(u, 0.0), 1.0)
     return u * u * (3.0 - 2.0 * u)
 
 
@@ -119,7 +120,7 @@ class Substrate:
                    foot_z=p["substrate.foot_z_m"], height=p["substrate.height_m"],
                    transition=p["substrate.transition_m"], ground_before_foot=p["substrate.ground_before_foot"])
 
-    @property
+    @cached_property
     def inflection_x(self) -> float:
         """World x of the inflection point (inf for flat ground)."""
         if self.angle_rad == 0.0:
@@ -175,8 +176,8 @@ class Substrate:
         nx, nz = w_g * nx_g + w_r * nx_r, w_g * nz_g + w_r * nz_r
         norm = np.hypot(nx, nz)
         nx, nz = nx / norm, nz / norm
-        zeros = np.zeros_like(x)
-        normal = np.stack([nx, zeros, nz], axis=1)
-        tangent = np.stack([nz, zeros, -nx], axis=1)
+        normal, tangent = np.zeros((x.shape[0], 3)), np.zeros((x.shape[0], 3))  # (n_x, 0, n_z), (n_z, 0, -n_x)
+        normal[:, 0], normal[:, 2] = nx, nz
+        tangent[:, 0], tangent[:, 2] = nz, -nx
         point = c - normal * (radius - overlap)[:, None]
         return Contact(overlap=overlap, normal=normal, tangent=tangent, point=point, in_contact=overlap > 0)

@@ -53,8 +53,8 @@ def rebound_limiter(dz: Array, dw: Array, k_rl: float, beta_rl: float) -> tuple[
     """
     dz, dw = np.asarray(dz, dtype=float), np.asarray(dw, dtype=float)
     active = dz <= 0.0
-    k = np.where(active, k_rl, 0.0)
-    c = np.where(active & (dw <= 0.0), beta_rl, 0.0)
+    k = k_rl * active
+    c = beta_rl * (active & (dw <= 0.0))
     return -k * dz - c * dw, k, c
 
 
@@ -69,8 +69,8 @@ def jounce_limiter(dz: Array, dw: Array, k_jl: float, beta_jl: float, full_trave
     """
     dz, dw = np.asarray(dz, dtype=float), np.asarray(dw, dtype=float)
     active = dz >= full_travel
-    k = np.where(active, k_jl, 0.0)
-    c = np.where(active & (dw >= 0.0), beta_jl, 0.0)
+    k = k_jl * active
+    c = beta_jl * (active & (dw >= 0.0))
     return -k * (dz - full_travel) - c * dw, k, c
 
 
@@ -101,6 +101,14 @@ def horizontal(dx: Array, du: Array, k_hor: float, beta_hor: float) -> tuple[Arr
     """
     dx, du = np.asarray(dx, dtype=float), np.asarray(du, dtype=float)
     return -k_hor * dx - beta_hor * du, np.full_like(dx, k_hor), np.full_like(dx, beta_hor)
+
+
+def _columns(x: Array, z: Array) -> Array:
+    """The (n, 2) array with columns x and z (np.stack costs several times more on a few wheels)."""
+    out = np.empty((x.shape[0], 2))
+    out[:, 0] = x
+    out[:, 1] = z
+    return out
 
 
 @dataclass(frozen=True)
@@ -144,5 +152,4 @@ class Suspension:
         travel, rate = np.atleast_2d(travel), np.atleast_2d(rate)
         fx, kx, cx = horizontal(travel[:, 0], rate[:, 0], self.k_hor, self.beta_hor)
         fz, kz, cz = self.vertical(travel[:, 1], rate[:, 1])
-        return SuspensionLoads(force=np.stack([fx, fz], axis=1), stiffness=np.stack([kx, kz], axis=1),
-                               damping=np.stack([cx, cz], axis=1))
+        return SuspensionLoads(force=_columns(fx, fz), stiffness=_columns(kx, kz), damping=_columns(cx, cz))

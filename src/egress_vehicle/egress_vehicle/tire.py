@@ -14,6 +14,7 @@ exactly when the tread is stiff: the force does not depend on the step size.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Callable
 
@@ -62,7 +63,18 @@ def deflection(d: Array, max_deflection: float) -> Array:
     return np.minimum(np.maximum(np.asarray(d, dtype=float), 0.0), max_deflection)
 
 
-def mass_load(delta: Array, p_inf: float, c_ml: Array) -> Array:
+def mass_load_coefficients(p_inf: float, c_ml: Array) -> tuple[float, float, float]:
+    """a_i = Σ_{j=0}^{3} c_mL,ij p_inf^j (i = 1..3), so that m_L = Σ_{i=1}^{3} a_i δ^i at this pressure.
+
+    Args:
+        c_ml: 12 coefficients, row-major (i = 1..3, j = 0..3).
+    """
+    a = np.asarray(c_ml, dtype=float).reshape(3, 4) @ (p_inf ** np.arange(4.0))
+    return float(a[0]), float(a[1]), float(a[2])
+
+
+def mass_load(delta: Array, p_inf: float, c_ml: Array,
+              a: tuple[float, float, float] | None = None) -> Array:
     """Effective mass load m_L = Σ_{i=1}^{3} Σ_{j=0}^{3} c_mL,ij p_inf^j δ^i, kg.
 
     The printed form, Σ_i Σ_j 10^(c_ij p^j) d^i with j = 1..3, is read as this
@@ -71,17 +83,19 @@ def mass_load(delta: Array, p_inf: float, c_ml: Array) -> Array:
 
     Args:
         c_ml: 12 coefficients, row-major (i = 1..3, j = 0..3).
+        a: :func:`mass_load_coefficients` of ``p_inf`` and ``c_ml``, if computed once beforehand.
     """
-    a = np.asarray(c_ml, dtype=float).reshape(3, 4) @ (p_inf ** np.arange(4.0))
+    a0, a1, a2 = mass_load_coefficients(p_inf, c_ml) if a is None else a
     delta = np.asarray(delta, dtype=float)
-    return delta * (a[0] + delta * (a[1] + delta * a[2]))
+    return delta * (a0 + delta * (a1 + delta * a2))
 
 
-def mass_load_rate(delta: Array, p_inf: float, c_ml: Array) -> Array:
-    """d m_L / d δ, kg/m."""
-    a = np.asarray(c_ml, dtype=float).reshape(3, 4) @ (p_inf ** np.arange(4.0))
+def mass_load_rate(delta: Array, p_inf: float, c_ml: Array,
+                   a: tuple[float, float, float] | None = None) -> Array:
+    """d m_L / d δ, kg/m (``a`` as in :func:`mass_load`)."""
+    a0, a1, a2 = mass_load_coefficients(p_inf, c_ml) if a is None else a
     delta = np.asarray(delta, dtype=float)
-    return a[0] + delta * (2.0 * a[1] + 3.0 * delta * a[2])
+    return a0 + delta * (2.0 * a1 + 3.0 * delta * a2)
 
 
 def contact_length(delta: Array, radius: float, c_lt: Array) -> Array:
@@ -124,10 +138,13 @@ def normal_force(d: Array, delta: Array, m_l: Array, k_n: float, gravity: float)
 
 
 def normal_force_rate(d: Array, max_deflection: float, p_inf: float, c_ml: Array, k_n: float,
-                      gravity: float) -> Array:
-    """dF_N/dd: g dm_L/dδ while d < δ_max, k_N beyond (the linearisation sent to the 6DOF side)."""
+                      gravity: float, a: tuple[float, float, float] | None = None) -> Array:
+    """dF_N/dd: g dm_L/dδ while d < δ_max, k_N beyond (the linearisation sent to the 6DOF side).
+
+    ``a`` as in :func:`mass_load`.
+    """
     d = np.asarray(d, dtype=float)
-    return np.where(d < max_deflection, gravity * mass_load_rate(deflection(d, max_deflection), p_inf, c_ml), k_n)
+    return np.where(d < max_deflection, gravity * mass_load_rate(deflection(d, max_deflection), p_inf, c_ml, a), k_n)
 
 
 def ground_pressure(f_n: Array, area: Array) -> Array:
@@ -160,9 +177,10 @@ def slip(omega: Array, u: Array, radius: float, speed_floor: float) -> Array:
     return _slip(radius * np.asarray(omega, dtype=float), u, np.maximum(np.abs(u), speed_floor))
 
 
-def _slip(peripheral: Array, u: Array, u_scale: Array) -> Array:
-    """:func:`slip` from R_w ω, u and max(|u|, v_0) (the part of the scale that does not depend on ω)."""
-    return np.minimum(np.maximum((peripheral - u) / np.maximum(np.abs(peripheral), u_scale), -1.0), 1.0)
+def _slip(peripheral: Array | float, u: Array, u_scale: Array) -> Array:
+    """:func:`slip` from R_w ω (an array, or one float for all wheels), u and max(|u|, v_0) (the part of
+    the scale that does not depend on ω)."""
+    return np.minimum(np.maximum((peripheral - u) / np.maximum(abs(peripheral), u_scale), -1.0), 1.0)
 
 
 def target_peripheral_speed(u: Array, target_slip: float, speed_floor: float) -> Array:
@@ -214,11 +232,16 @@ class TractionCurve:
     """μ_L F_N, N."""
 
     @classmethod
-    def of(cls, f_n: Array, length: Array, k_t: float, mu_p: float, mu_s: float, mu_l: float) -> "TractionCurve":
-        """The curve for normal forces ``f_n`` and contact lengths ``length`` (arrays over wheels)."""
+    def of(cls, f_n: Array, length: Array, k_t: float, mu_p: float, mu_s: float, mu_l: float,
+           i_c: Array | None = None) -> "TractionCurve":
+        """The curve for normal forces ``f_n`` and contact lengths ``length`` (arrays over wheels).
+
+        Args:
+            i_c: their :func:`critical_slip`, if computed beforehand.
+        """
         f_n = np.asarray(f_n, dtype=float)
         kl2 = k_t * np.asarray(length, dtype=float) ** 2
-        i_c = np.minimum(critical_slip(f_n, length, k_t, mu_p), 1.0)
+        i_c = np.minimum(critical_slip(f_n, length, k_t, mu_p) if i_c is None else i_c, 1.0)
         one_m_ic = np.maximum(1.0 - i_c, 1e-12)
         return cls(half_kl2=0.5 * kl2, critical=i_c, adhesion=mu_p * f_n / one_m_ic,
                    adhesion_slip=mu_p * f_n / (2.0 * np.where(kl2 > 0.0, kl2, 1.0)),
@@ -294,8 +317,8 @@ def implicit_spin_one(omega0: float, dt: float, inertia: float, torque: float,
     side = 0
     w = 0.5 * (lo + hi)
     for _ in range(max_iter):
-        w = (lo * f_hi - hi * f_lo) / (f_hi - f_lo) if f_hi != f_lo else np.nan
-        if not np.isfinite(w):
+        w = (lo * f_hi - hi * f_lo) / (f_hi - f_lo) if f_hi != f_lo else math.nan
+        if not math.isfinite(w):
             w = 0.5 * (lo + hi)
         f = resid(w)
         if f > 0.0:
@@ -392,6 +415,7 @@ class Tire:
         self.p_inf = inflation_pressure(vehicle_mass / n_wheels, p["tire.c_pi"])
         self.k_n = normal_rate(self.p_inf, p["tire.c_kn"])
         self.delta_eq = equilibrium_deflection(vehicle_mass, n_wheels, self.gravity, self.k_n)
+        self.a_ml = mass_load_coefficients(self.p_inf, self.c_ml)
 
     def state(self, d: Array, in_contact: Array) -> TireState:
         """Patch geometry and normal load for overlaps ``d`` (the middle section's first two steps, 4.5).
@@ -400,22 +424,24 @@ class Tire:
         """
         d = np.where(in_contact, np.asarray(d, dtype=float), 0.0)
         delta = deflection(d, self.max_deflection)
-        m_l = mass_load(delta, self.p_inf, self.c_ml)
+        m_l = mass_load(delta, self.p_inf, self.c_ml, self.a_ml)
         length = contact_length(delta, self.radius, self.c_lt)
         b_ti = width(delta, self.c_b) * (delta > 0.0)
         theta = half_angle(delta, self.radius, self.c_thetac)
         area = footprint_area(delta, self.c_a0, self.c_a1)
         f_n = np.maximum(normal_force(d, delta, m_l, self.k_n, self.gravity), 0.0) * in_contact
-        rate = normal_force_rate(d, self.max_deflection, self.p_inf, self.c_ml, self.k_n, self.gravity) * in_contact
+        rate = normal_force_rate(d, self.max_deflection, self.p_inf, self.c_ml, self.k_n, self.gravity,
+                                 self.a_ml) * in_contact
         p_g = ground_pressure(f_n, area)
         eps = motion_resistance_parameter(delta, self.h, self.k_e)
+        i_c = critical_slip(f_n, length, self.k_t, self.mu_p)
         return TireState(
             deflection=delta, mass_load=m_l, contact_length=length, width=b_ti,
             min_dimension=min_dimension(length, b_ti), half_angle=theta, motion_resistance=eps,
             footprint_area=area, normal_force=f_n, normal_rate=rate, ground_pressure=p_g,
             rolling_resistance=rolling_resistance(b_ti, self.radius, p_g, eps, theta, delta),
-            critical_slip=critical_slip(f_n, length, self.k_t, self.mu_p),
-            traction=TractionCurve.of(f_n, length, self.k_t, self.mu_p, self.mu_s, self.mu_l),
+            critical_slip=i_c,
+            traction=TractionCurve.of(f_n, length, self.k_t, self.mu_p, self.mu_s, self.mu_l, i_c),
         )
 
     def slip(self, omega: Array, u: Array) -> Array:
@@ -461,7 +487,7 @@ class WheelTraction:
 
     def slip(self, omega: Array | float) -> Array:
         """Signed slip (:func:`slip`) at spin rates ``omega`` (one rate for all wheels, or one each)."""
-        return _slip(self.radius * np.asarray(omega, dtype=float), self.u, self.u_scale)
+        return _slip(self.radius * omega, self.u, self.u_scale)
 
     def force(self, omega: Array | float) -> Array:
         """F_T at spin rates ``omega``, N."""

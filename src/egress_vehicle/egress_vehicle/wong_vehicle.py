@@ -113,7 +113,7 @@ class WongVehicle:
         c_n = 2.0 * self.tire_zeta * np.sqrt(self.wheel_mass * st.normal_rate)
         f_normal = np.where(c.in_contact, np.maximum(st.normal_force + c_n * overlap_rate, 0.0), 0.0)
         pressing = f_normal > 0.0
-        if np.any(c.in_contact & ~pressing):  # leaving the ground faster than the tyre recovers: no patch
+        if (c.in_contact & ~pressing).any():  # leaving the ground faster than the tyre recovers: no patch
             st = self.tire.state(c.overlap, pressing)
         # ---- final section
         flow = np.asarray(states.wheel_flow_torque, dtype=float)
@@ -123,11 +123,12 @@ class WongVehicle:
         self.omega = spin.omega
         i = traction.slip(spin.omega)
         f_t = traction.curve.force(i)
-        rolling = -st.rolling_resistance * np.clip(self.radius * spin.omega / self.tire.speed_floor, -1.0, 1.0)
+        over_floor = self.radius * spin.omega / self.tire.speed_floor
+        rolling = -st.rolling_resistance * np.minimum(np.maximum(over_floor, -1.0), 1.0)
         wheel_force = c.normal * f_normal[:, None] + c.tangent * (f_t + rolling)[:, None]
         wheel_force[:, 2] += self.buoyancy * submerged
         susp = self.suspension.loads(states.suspension_travel, states.suspension_rate)
-        hull_torque = -float(np.sum(spin.torque)) * rot[:, 1]
+        hull_torque = -float(spin.torque.sum()) * rot[:, 1]
         speed = float(np.dot(states.hull_velocity, rot[:, 0]))
         prop_on, prop_rpm = propeller_commands(bool(c.in_contact.any()), speed, states.prop_water_fraction,
                                                **self.control)

@@ -58,6 +58,18 @@ def test_mass_load_carries_the_wheel_load_at_equilibrium_and_follows_the_referen
         assert tire.mass_load(delta, tyre.p_inf, P["tire.c_ml"]) == pytest.approx(reference, rel=5e-4)
 
 
+def test_mass_load_coefficients_formed_once_give_the_same_numbers(tyre):
+    """The tyre forms Σ_j c_mL,ij p_inf^j once per run; the mass load and its rates are unchanged by it."""
+    d = np.array([-0.01, 0.0, 0.02, 0.06715, DMAX, 0.2])
+    delta = tire.deflection(d, DMAX)
+    a = tire.mass_load_coefficients(tyre.p_inf, P["tire.c_ml"])
+    assert a == tyre.a_ml
+    for f, x in ((tire.mass_load, delta), (tire.mass_load_rate, delta)):
+        assert f(x, tyre.p_inf, P["tire.c_ml"], a).tobytes() == f(x, tyre.p_inf, P["tire.c_ml"]).tobytes()
+    with_a = tire.normal_force_rate(d, DMAX, tyre.p_inf, P["tire.c_ml"], tyre.k_n, G, a)
+    assert with_a.tobytes() == tire.normal_force_rate(d, DMAX, tyre.p_inf, P["tire.c_ml"], tyre.k_n, G).tobytes()
+
+
 def test_mass_load_reads_the_three_by_four_matrix_as_a_polynomial_in_pressure():
     c = np.zeros(12)
     c[0], c[1] = 2.0, 3e-5      # i = 1: 2 + 3e-5 p

@@ -377,19 +377,20 @@ class VehicleBodies:
         return M
 
     def _wheel_added_mass_matrix(self, R: np.ndarray, rho: np.ndarray, added: np.ndarray) -> np.ndarray:
-        """Σ a_i J_iᵀ P J_i: wheel added masses a_i (n,) for translation normal to the axle (world
-        projector P = I - (R e_y)(R e_y)ᵀ), with the wheel Jacobians J_i = [I, -R [ρ_i]×, R e_x, R e_z]
-        formed explicitly (only with water on)."""
+        """Σ a_i J_iᵀ P J_i for wheel added masses a_i (n,) acting normal to the axle (the hull's y axis).
+
+        In the hull frame P keeps the x and z rows of Rᵀ J_i = [Rᵀ, -[ρ_i]×, e_x, e_z]: the rows
+        (R e_x, (0, ρ_z, -ρ_y), unit at Δẋ_i) and (R e_z, (ρ_y, -ρ_x, 0), unit at Δż_i), so the sum is
+        Gᵀ diag(a) G over those 2n rows G.
+        """
         n = self.n
-        J = np.zeros((n, 3, self.dof))
-        J[:, :, 0:3] = np.eye(3)
-        J[:, :, 3:6] = -R @ np.array([skew(r) for r in rho])
-        cols = 6 + 2 * np.arange(n)
-        J[np.arange(n), :, cols] = R[:, 0]
-        J[np.arange(n), :, cols + 1] = R[:, 2]
-        axle = R[:, 1]
-        PJ = J - axle[None, :, None] * np.einsum("j,ijk->ik", axle, J)[:, None, :]
-        return np.einsum("i,ijk,ijl->kl", added, PJ, PJ)
+        G = np.zeros((2 * n, self.dof))
+        G[0::2, 0:3] = R[:, 0]
+        G[1::2, 0:3] = R[:, 2]
+        G[0::2, 4], G[0::2, 5] = rho[:, 2], -rho[:, 1]
+        G[1::2, 3], G[1::2, 4] = rho[:, 1], -rho[:, 0]
+        G[:, 6:] = np.eye(2 * n)
+        return (G.T * np.repeat(added, 2)) @ G
 
     def _generalised_forces(self, R: np.ndarray, rho: np.ndarray, u: np.ndarray, held: "_HeldLoads") -> np.ndarray:
         """Q - c(q, u): active forces less the gyroscopic and Coriolis/centripetal inertia forces.

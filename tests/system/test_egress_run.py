@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from egress_msgs_py import topics
+from egress_msgs_py.params import read_scenario
 from egress_supervisor import bag, launch
 
 EGRESS = [sys.executable, "-m", "egress_supervisor.cli"]
@@ -142,6 +143,36 @@ def test_bad_scenario_is_refused_with_one_line_and_no_bag(tmp_path, scenario_var
     for word in expected:
         assert word in res.stderr
     assert not out.exists()
+
+
+@pytest.mark.parametrize("assignment, expected", [
+    ("flow.window_steps=0", ["flow.window_steps", "0", "[1, 1000]"]),
+    ("window", ["--set 'window'", "NAME=VALUE"]),
+    ("propeller.rotation=[up, down]", ["propeller.rotation", "each one of left, right"]),
+    ("vehicle.wheel_colour=red", ["unknown parameter", "vehicle.wheel_colour"]),
+])
+def test_bad_override_is_refused_with_one_line_and_no_bag(tmp_path, scenarios, assignment, expected):
+    out = tmp_path / "bags"
+    res = subprocess.run([*EGRESS, "run", str(scenarios / "drop_test.yaml"), "--set", assignment, "--out", str(out)],
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2
+    assert res.stderr.count("\n") == 1, res.stderr
+    for word in expected:
+        assert word in res.stderr
+    assert not out.exists()
+
+
+def test_overrides_reach_the_run_and_its_recorded_parameters(tmp_path, scenarios):
+    out = tmp_path / "bags"
+    res = subprocess.run([*EGRESS, "run", str(scenarios / "drop_test.yaml"), "--in-process", "--out", str(out),
+                          "--set", "run.duration_s=0.04", "--set", "outcome.kind=none"],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    (run_dir,) = out.iterdir()
+    summary = json.loads((run_dir / "summary.json").read_text())
+    assert summary["steps"] == 20 and summary["outcome"] == {}
+    recorded = read_scenario(run_dir / "params.yaml")
+    assert recorded["run.duration_s"] == 0.04 and recorded["outcome.kind"] == "none"
 
 
 def test_validate_command_runs_two_resolutions_and_reports_the_order(tmp_path):

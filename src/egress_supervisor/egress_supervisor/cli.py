@@ -1,7 +1,7 @@
 """The ``egress`` command.
 
-``egress run SCENARIO [--in-process] [--out DIR] [--duration S]``
-    run a scenario (ROS 2 parameter file); separate processes by default.
+``egress run SCENARIO [--set NAME=VALUE ...] [--in-process] [--out DIR] [--duration S]``
+    run a scenario (ROS 2 parameter file), with parameters overridden; separate processes by default.
 ``egress bag info BAG``
     topics, message counts and time span of a recorded bag.
 ``egress bag rerun BAG [--out FILE]``
@@ -19,14 +19,15 @@ import json
 import sys
 from pathlib import Path
 
-from egress_msgs_py.params import ParameterError
+from egress_msgs_py.params import ParameterError, parse_assignment
 
 from . import bag, launch
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
     try:
-        prep = launch.prepare(args.scenario, args.out, args.duration)
+        overrides = dict(parse_assignment(a) for a in args.set)
+        prep = launch.prepare(args.scenario, args.out, args.duration, overrides)
     except ParameterError as exc:
         print(f"egress run: {exc}", file=sys.stderr)
         return launch.EXIT_BAD_INPUT
@@ -90,6 +91,8 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--in-process", action="store_true", help="all nodes in one process and one executor")
     run.add_argument("--out", type=Path, default=Path("bags"), help="parent directory of the run's bag (default: bags)")
     run.add_argument("--duration", type=float, default=None, help="override run.duration_s (s)")
+    run.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                     help="override a parameter of the scenario (repeatable), e.g. --set flow.window_steps=10")
     run.set_defaults(func=_cmd_run)
     bag_p = sub.add_parser("bag", help="recorded bags")
     bag_sub = bag_p.add_subparsers(dest="bag_command", required=True)

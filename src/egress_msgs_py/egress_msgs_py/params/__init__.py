@@ -202,6 +202,25 @@ def _yaml_loader():
     return Loader
 
 
+def parse_assignment(text: str) -> tuple[str, Any]:
+    """``NAME=VALUE`` (a command-line override) as (name, value), the value read as in a scenario file
+    (YAML 1.2: ``10``, ``2.5e3``, ``true``, ``[left, right]``); the schema checks both afterwards.
+
+    Raises:
+        ParameterError: not of the form NAME=VALUE, or a value that is not valid YAML.
+    """
+    import yaml
+
+    name, sep, raw = text.partition("=")
+    name = name.strip()
+    if not sep or not name or not raw.strip():
+        raise ParameterError(f"--set {text!r} is not allowed: expected NAME=VALUE, e.g. flow.window_steps=10")
+    try:
+        return name, yaml.load(raw, Loader=_yaml_loader())  # noqa: S506 (a SafeLoader subclass)
+    except yaml.YAMLError:
+        raise ParameterError(f"--set {text!r}: the value {raw!r} is not valid YAML") from None
+
+
 def read_scenario(path: str | Path) -> dict[str, Any]:
     """Read a ROS 2 parameter file and return its flat ``ros__parameters`` for all nodes.
 

@@ -453,8 +453,8 @@ class VehicleBodies:
         rhs_lin = h * cpl.G.T @ (-cpl.stiffness * (h / 2) * (cpl.G @ u0))
         if loads.hull_added_mass is not None:
             K_lin[0:6, 0:6] += loads.hull_added_mass
-            ref = self.hull_acceleration if loads.hull_reference_acceleration is None else loads.hull_reference_acceleration
-            rhs_lin[0:6] += h * loads.hull_added_mass @ ref
+            ref = loads.hull_reference_acceleration
+            rhs_lin[0:6] += h * loads.hull_added_mass @ (self.hull_acceleration if ref is None else ref)
         if loads.wheel_added_mass is not None and self.n:
             K_lin += self._wheel_added_mass_matrix(R0, self._rho(s0), np.asarray(loads.wheel_added_mass, dtype=float))
         held = _HeldLoads.of(loads, self)

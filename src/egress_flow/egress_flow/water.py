@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any, Mapping, NamedTuple
 
 import numpy as np
 
@@ -74,6 +74,17 @@ class WaterLoads:
     shaft_torque: np.ndarray
     step: FlowStepResult
     substeps: int
+
+
+class _Window(NamedTuple):
+    """What one flow advance leaves to be held over its window (world frame, 3-D)."""
+
+    hull_force: np.ndarray
+    hull_torque: np.ndarray  # the flow's pitching moment (the shaft torques are added per step)
+    thrust: float  # N, along the hull's x axis
+    shaft_torque: np.ndarray  # per propeller, N m
+    reference_acceleration: np.ndarray  # the window's mean hull acceleration (generalised speeds 0-5)
+    step: FlowStepResult
 
 
 class Water:
@@ -117,7 +128,7 @@ class Water:
         self.prop_wet = 1.0
         self._steps = 0  # coupling steps taken
         self._window_u = bodies.u[0:6].copy()  # hull speeds at the start of the last window (first: the initial)
-        self._held: tuple[np.ndarray, np.ndarray, float, np.ndarray, np.ndarray, FlowStepResult] | None = None
+        self._held: _Window | None = None
         self._eta: tuple[int, np.ndarray, np.ndarray] | None = None  # (flow step count, x, z) outside the hull
 
     # ------------------------------------------------------------------ geometry
@@ -187,20 +198,20 @@ class Water:
         """
         substeps = 0
         if self._steps % self.window_steps == 0:
-            self._advance_window(b, prop_on, prop_rpm)
-            substeps = self._held[5].substeps
+            self._held = self._advance_window(b, prop_on, prop_rpm)
+            substeps = self._held.step.substeps
         self._steps += 1
-        hull_force, hull_torque, thrust, torques, accel, res = self._held
-        thrust_force, thrust_point = np.zeros(3), b.x.copy()
-        if res.discs:
+        held = self._held
+        hull_torque, thrust_force, thrust_point = held.hull_torque, np.zeros(3), b.x.copy()
+        if held.step.discs:
             thrust_point, _, axis = self._disc_geometry(b)
-            thrust_force = thrust * axis
-            hull_torque = hull_torque - float(self.prop_sense @ torques) * b.rotation[:, 0]
+            thrust_force = held.thrust * axis
+            hull_torque = hull_torque - float(self.prop_sense @ held.shaft_torque) * b.rotation[:, 0]
         wheel_force, wheel_added_mass = self._wheel_loads(b)
-        return WaterLoads(hull_force, hull_torque, thrust_force, thrust_point, wheel_force, accel, wheel_added_mass,
-                          torques, res, substeps)
+        return WaterLoads(held.hull_force, hull_torque, thrust_force, thrust_point, wheel_force,
+                          held.reference_acceleration, wheel_added_mass, held.shaft_torque, held.step, substeps)
 
-    def _advance_window(self, b: VehicleBodies, prop_on: np.ndarray, prop_rpm: np.ndarray) -> None:
+    def _advance_window(self, b: VehicleBodies, prop_on: np.ndarray, prop_rpm: np.ndarray) -> _Window:
         n = np.where(np.asarray(prop_on) > 0.5, np.asarray(prop_rpm) / 60.0, 0.0)
         thrusts, open_torques = disc_loads(self.open_water, n, np.full(n.shape, self.advance_speed), 2 * self.r_tip,
                                            self.rho)
@@ -218,8 +229,8 @@ class Water:
         u = b.u[0:6].copy()
         accel = (u - self._window_u) / self.window
         self._window_u = u
-        self._held = (self.beam * np.array([load.fx, 0.0, load.fz]), self.beam * np.array([0.0, load.my, 0.0]),
-                      thrust, torques, accel, res)
+        return _Window(self.beam * np.array([load.fx, 0.0, load.fz]), self.beam * np.array([0.0, load.my, 0.0]),
+                       thrust, torques, accel, res)
 
     def _wheel_loads(self, b: VehicleBodies) -> tuple[np.ndarray, np.ndarray]:
         """Buoyancy plus drag at each wheel centre (n, 3), and each wheel's added mass (n,)."""

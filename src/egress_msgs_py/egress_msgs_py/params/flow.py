@@ -175,7 +175,7 @@ PARAMS += [
     Param("flow.window_steps", "integer", 1, "-",
           "coupling steps per flow advance (the flow window; its hull load and thrust are held over it)",
           "1: the flow advances within every coupling step, as issue 4 specifies; 10 swims 2.4x faster on the "
-          "default grid with the 5 mph swim's speed 2 % lower and thrust 8 % higher (docs/flow.md, 'Flow window')",
+          "default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher (docs/flow.md, 'Flow window')",
           ("flow",), min=1, max=1000),
     Param("flow.telemetry_every_steps", "integer", 50, "-",
           "coupling steps between two flow-telemetry messages (free surface, down-sampled water fraction)",

@@ -36,14 +36,13 @@ Loads on bodies are time-averaged over the advance (impulse / dt) and
 refer to the body reference point; see :mod:`egress_flow.immersed` for the
 conventions.  The body moves during the advance with the velocity it
 was given (the caller integrates it; a body light relative to the water it
-moves needs the caller's implicit added-mass correction, with the matrix from
-:meth:`FlowSolver.probe_added_mass`; see ``validation.floating_box``).
+moves needs the caller's implicit added-mass correction, with the matrix the
+advance measured from its first projection, ``FlowStepResult.added_mass``
+(:mod:`egress_flow.added_mass`; see ``validation.floating_box``).
 """
 
 from __future__ import annotations
 
-import copy
-import dataclasses
 import functools
 import math
 from dataclasses import dataclass, field
@@ -51,6 +50,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
+from .added_mass import added_mass_operator
 from .fluids import Fluids
 from .grid import Grid, bilinear, face_average, interior
 from .immersed import RigidBody, SurfaceLoad, ramp_polygon, signed_distance, solid_fractions, surface_load
@@ -68,6 +68,16 @@ class FlowBlowUp(RuntimeError):
     def __init__(self, step: int, x: float, z: float, field_name: str, detail: str):
         self.step, self.x, self.z, self.field = step, x, z, field_name
         super().__init__(f"flow blow-up at step {step}, cell x = {x:.3f} m, z = {z:.3f} m, field {field_name}: {detail}")
+
+
+class BodyOutsideDomain(RuntimeError):
+    """A moving body reaches past the x-ends of the flow domain, where its surface load has no flow to
+    sample: names the body, the point and the domain's end."""
+
+    def __init__(self, body: str, x: float, x_min: float, x_max: float):
+        self.body, self.x = body, x
+        super().__init__(f"body {body!r} reaches x = {x:.3f} m, outside the flow domain's x range "
+                         f"[{x_min:.3f}, {x_max:.3f}] m (domain coordinates): lengthen the domain or end the run sooner")
 
 
 @dataclass(frozen=True)
@@ -277,6 +287,10 @@ class FlowStepResult:
     """(V - V0 - net inflow through the outlet) / V0: the conservation error of the water volume."""
     net_inflow: float
     pressure_iterations: int
+    added_mass: dict[str, np.ndarray] = field(default_factory=dict)
+    """Per body (when the advance was asked to measure it), the added-mass matrix (3 x 3 per unit span, rows (F_x, F_z, M_y), columns (u, w, q)) of the
+    advance's first projection: the reaction to the change of the body's velocity since the last advance
+    that the loads hold (:mod:`egress_flow.added_mass`)."""
 
 
 def stable_time_step(
@@ -439,43 +453,20 @@ class FlowSolver:
         a = self.alpha[:nx, :nz]
         return a.reshape(nx // factor, factor, nz // factor, factor).mean(axis=(1, 3))
 
-    # ------------------------------------------------------------ added mass
-    def probe_added_mass(self, body: RigidBody, dt_couple: float, others: Sequence[RigidBody] = (),
-                         dv: float = 1e-3, dq: float = 1e-3) -> np.ndarray:
-        """Added-mass matrix of ``body`` (per unit span) measured from the flow's pressure impulse.
-
-        Each probe advances a copy of the solver by one coupling step with the body's velocity
-        stepped by dv (surge, heave) or dq (pitch) and returns, column by column,
-        ``M_a[:, j] = -(F(v + d e_j) - F(v)) dt / d`` for F = (F_x, F_z, M_y), so that the caller can
-        integrate with the implicit added-mass correction ``(M + M_a*) a^{n+1} = F^n + M_a* a^n + ...``,
-        which a body light relative to the water it moves needs (see ``validation.floating_box``).
-        The solver itself is not advanced.
-
-        Returns:
-            3 x 3 matrix in (kg/m, kg/m, kg m) units: rows (F_x, F_z, M_y), columns (u, w, q).
-        """
-        others = list(others)
-        base = copy.deepcopy(self).advance(dt_couple, [body, *others]).loads[body.name]
-        f0 = np.array([base.fx, base.fz, base.my])
-        out = np.zeros((3, 3))
-        for j, d in enumerate((dv, dv, dq)):
-            vel = list(body.velocity)
-            vel[j] += d
-            probe = dataclasses.replace(body, velocity=tuple(vel))
-            ld = copy.deepcopy(self).advance(dt_couple, [probe, *others]).loads[body.name]
-            out[:, j] = -(np.array([ld.fx, ld.fz, ld.my]) - f0) * dt_couple / d
-        return out
-
     # ------------------------------------------------------------- solids
     def _solids(self, bodies: Sequence[RigidBody], poses: Sequence[tuple[float, float, float]]):
-        """Face open fractions and solid fluxes of the ramp and the bodies at their poses."""
+        """Face open fractions and solid fluxes of the ramp and the bodies at their poses, and each body's
+        own faces (:data:`egress_flow.added_mass.BodyFaces`: where its solid fraction is the one used)."""
         g = self.grid
         phi = [p.copy() for p in self._static_phi]
         flux = [np.zeros(g.face_shape(a)) for a in range(2)]
+        owned = []
         for body, pose in zip(bodies, poses):
             poly = body.world_polygon(pose)
+            faces = []
             for a, (win, ph) in enumerate(solid_fractions(g, poly)):
                 if ph.size == 0:
+                    faces.append((win, ph))
                     continue
                 X, Z = self._face_xz[a]
                 ub, wb = body.point_velocity(X[win], Z[win], pose)
@@ -484,9 +475,11 @@ class FlowSolver:
                 take = ph > cur
                 phi[a][win] = np.where(take, ph, cur)
                 flux[a][win] = np.where(take, ph * vel, flux[a][win])
+                faces.append((win, np.where(take, ph, 0.0)))
+            owned.append(faces)
         if not bodies and self.ramp_polygon is None:
-            return None, None
-        return [1.0 - p for p in phi], flux
+            return None, None, owned
+        return [1.0 - p for p in phi], flux, owned
 
     # -------------------------------------------------------------- discs
     def _disc_sources(self, discs: Sequence[DiscInput]) -> tuple[np.ndarray, np.ndarray, list[DiscResult]]:
@@ -551,24 +544,31 @@ class FlowSolver:
         return out
 
     # ------------------------------------------------------------ advance
-    def advance(self, dt_couple: float, bodies: Sequence[RigidBody] = (), discs: Sequence[DiscInput] = ()) -> FlowStepResult:
+    def advance(self, dt_couple: float, bodies: Sequence[RigidBody] = (), discs: Sequence[DiscInput] = (),
+                measure_added_mass: bool = False) -> FlowStepResult:
         """Advance the flow by ``dt_couple`` (a coupling step or a flow window) with bodies moving at their given velocities.
 
         Returns:
             Loads per body (time-averaged over the step), disc results (of the last sub-step),
-            and step statistics.
+            step statistics and, with ``measure_added_mass``, each body's added-mass operator of the
+            first sub-step's projection (:mod:`egress_flow.added_mass`).
 
         Raises:
             ValueError: bad input.
             FlowBlowUp: NaN/inf in a field, a pressure solve that does not converge, or a velocity
                 needing more than ``max_substeps`` sub-steps (a CFL breach); it names the step, the
                 cell (x, z) and the field.
+            BodyOutsideDomain: a body reaches past the domain's x range at the start of the advance.
         """
         if not (isinstance(dt_couple, (int, float)) and math.isfinite(dt_couple) and dt_couple > 0):
             raise ValueError(f"coupling step dt = {dt_couple!r} s is not allowed: expected a finite number > 0")
         names = [b.name for b in bodies]
         if len(set(names)) != len(names):
             raise ValueError(f"body names {names!r} are not allowed: expected unique names")
+        for b in bodies:
+            xs = b.world_polygon()[:, 0]
+            if xs.min() < 0.0 or xs.max() > self.config.length:
+                raise BodyOutsideDomain(b.name, float(xs.min() if xs.min() < 0.0 else xs.max()), 0.0, self.config.length)
         g = self.grid
         t0 = self.time
         remaining = float(dt_couple)
@@ -577,6 +577,7 @@ class FlowSolver:
         max_cfl = 0.0
         iters = 0
         disc_results: list[DiscResult] = []
+        added: dict[str, np.ndarray] = {}
         extra = max([math.hypot(*b.velocity[:2]) + abs(b.velocity[2]) * float(np.max(np.hypot(*b.polygon.T))) for b in bodies], default=0.0)
         while remaining > 1e-12 * dt_couple:
             nu_max = float(np.max(self.mu_eff / self.fluids.density(self.alpha)))
@@ -591,18 +592,22 @@ class FlowSolver:
             max_cfl = max(max_cfl, h * max(float(np.max(np.abs(self.u))) / g.spacing[0], float(np.max(np.abs(self.w))) / g.spacing[1]))
             tau = self.time + h - t0
             poses = [tuple(np.add(b.pose, np.multiply(b.velocity, tau))) for b in bodies]
-            disc_results, its = self._substep(h, bodies, poses, discs)
+            disc_results, its, measured = self._substep(h, bodies, poses, discs, measure_added_mass=measure_added_mass and substeps == 1)
+            added.update(measured)
             iters += its
             for b, pose in zip(bodies, poses):
-                ld = surface_load(g, b, pose, self.p, self.u, self.w, self.mu_eff, self.config.sample_offset_cells)
+                ld = surface_load(g, b, pose, self.p, self.u, self.w, self.mu_eff, self.config.sample_offset_cells,
+                                  self.ramp_polygon)
                 acc[b.name] += h * np.array([ld.fx, ld.fz, ld.my, ld.fx_pressure, ld.fz_pressure])
             remaining -= h
         loads = {name: SurfaceLoad(*(v / dt_couple)) for name, v in acc.items()}
         vol = self.water_volume()
         inflow = self.vof.boundary_inflow
-        return FlowStepResult(self.time, loads, disc_results, substeps, max_cfl, vol, (vol - self.volume0 - inflow) / self.volume0, inflow, iters)
+        return FlowStepResult(self.time, loads, disc_results, substeps, max_cfl, vol, (vol - self.volume0 - inflow) / self.volume0,
+                              inflow, iters, added)
 
-    def _substep(self, h: float, bodies: Sequence[RigidBody], poses, discs: Sequence[DiscInput]) -> tuple[list[DiscResult], int]:
+    def _substep(self, h: float, bodies: Sequence[RigidBody], poses, discs: Sequence[DiscInput],
+                 measure_added_mass: bool = False) -> tuple[list[DiscResult], int, dict[str, np.ndarray]]:
         g = self.grid
         fl = self.fluids
         rho_old = fl.density(self.alpha)
@@ -638,7 +643,7 @@ class FlowSolver:
             w_conv = w_conv / (1.0 + h * self._damping[1])
         u_star = u_conv + h * fu / rho_u
         w_star = w_conv + h * (fw / rho_w - fl.gravity)
-        open_faces, solid_flux = self._solids(bodies, poses)
+        open_faces, solid_flux, owned = self._solids(bodies, poses)
         try:
             (u, w), p, stats = self.projection.project([u_star, w_star], rho, h, open_faces, solid_flux, self.p_outlet)
         except PressureSolveError as exc:
@@ -652,4 +657,9 @@ class FlowSolver:
                 i, k = min(idx[0], g.shape[0] - 1), min(idx[1], g.shape[1] - 1)
                 raise FlowBlowUp(self.step_count, g.centres(0)[i], g.centres(1)[k], name, "non-finite value")
         self.u, self.w, self.p = u, w, p
-        return results, stats.iterations
+        added = {}
+        if measure_added_mass:
+            added = {b.name: added_mass_operator(g, self.projection, h, b, pose, faces, self._face_xz,
+                                                 self.config.sample_offset_cells, self.ramp_polygon)
+                     for b, pose, faces in zip(bodies, poses, owned)}
+        return results, stats.iterations, added

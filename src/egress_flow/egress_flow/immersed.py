@@ -209,6 +209,71 @@ def _body_quadrature(polygon: bytes, n: int, ds_max: float) -> tuple[np.ndarray,
     return surface_quadrature(np.frombuffer(polygon, dtype=float).reshape(n, 2), ds_max)
 
 
+@dataclass(frozen=True)
+class SurfaceSamples:
+    """The quadrature of a body's surface at a pose and its sampling points one offset ``delta`` outside.
+
+    Attributes:
+        x, z, nx, nz, ds: quadrature points on the surface, outward unit normals and segment lengths.
+        rx, rz: lever arms of the points about the body's reference point.
+        delta: the sampling offset of each point (m).
+        at_c, at_u, at_w: bilinear weights of the sampling points on cells, x-faces and z-faces.
+    """
+
+    x: np.ndarray
+    z: np.ndarray
+    nx: np.ndarray
+    nz: np.ndarray
+    ds: np.ndarray
+    rx: np.ndarray
+    rz: np.ndarray
+    delta: np.ndarray
+    at_c: tuple[np.ndarray, ...]
+    at_u: tuple[np.ndarray, ...]
+    at_w: tuple[np.ndarray, ...]
+
+    @classmethod
+    def of(cls, grid: Grid, body: RigidBody, pose: tuple[float, float, float], offset_cells: float,
+           obstacle: np.ndarray | None = None) -> SurfaceSamples:
+        """Samples ``offset_cells`` cells outside the surface; where a static ``obstacle`` polygon (the ramp
+        plate) is nearer than twice that, halfway to it, so that no sample lies in the other solid, whose
+        penalised interior holds no flow pressure (at least a quarter cell out, inside the body's own band,
+        when the gap closes)."""
+        dx, dz = grid.spacing
+        xb, zb, nxb, nzb, ds = _body_quadrature(body.polygon.tobytes(), len(body.polygon), 0.5 * min(dx, dz))
+        c, s_ = np.cos(pose[2]), np.sin(pose[2])
+        x, z = pose[0] + c * xb + s_ * zb, pose[1] - s_ * xb + c * zb
+        nx, nz = c * nxb + s_ * nzb, -s_ * nxb + c * nzb
+        h = max(dx, dz)
+        delta = np.full(x.shape, offset_cells * h)
+        if obstacle is not None:
+            gap = signed_distance(obstacle, x, z)[0]
+            delta = np.clip(0.5 * gap, 0.25 * h, delta)
+        xs, zs = x + delta * nx, z + delta * nz
+        return cls(x, z, nx, nz, ds, x - pose[0], z - pose[1], delta,
+                   bilinear_weights(grid, grid.shape, None, xs, zs),
+                   bilinear_weights(grid, grid.face_shape(0), 0, xs, zs),
+                   bilinear_weights(grid, grid.face_shape(1), 1, xs, zs))
+
+    def surface_pressure(self, grid: Grid, p: np.ndarray) -> np.ndarray:
+        """Surface pressure extrapolated from the sampling points, ``p_s = p(x + delta n) - delta n . grad p``."""
+        dx, dz = grid.spacing
+        dpdx = np.zeros(grid.face_shape(0))
+        dpdx[1:-1] = diff(p, 0) / dx
+        dpdx[0], dpdx[-1] = dpdx[1], dpdx[-2]
+        dpdz = np.zeros(grid.face_shape(1))
+        dpdz[:, 1:-1] = diff(p, 1) / dz
+        dpdz[:, 0], dpdz[:, -1] = dpdz[:, 1], dpdz[:, -2]
+        return bilinear_at(p, self.at_c) - self.delta * (self.nx * bilinear_at(dpdx, self.at_u)
+                                                          + self.nz * bilinear_at(dpdz, self.at_w))
+
+    def pressure_load(self, grid: Grid, p: np.ndarray) -> np.ndarray:
+        """(F_x, F_z, M_y) of the pressure ``p`` alone on the surface (linear in ``p``)."""
+        ps = self.surface_pressure(grid, p)
+        fx, fz = -ps * self.nx * self.ds, -ps * self.nz * self.ds
+        return np.array([np.sum(fx), np.sum(fz), np.sum(self.rz * fx - self.rx * fz)])
+
+
 def surface_load(
     grid: Grid,
     body: RigidBody,
@@ -218,6 +283,7 @@ def surface_load(
     w: np.ndarray,
     mu_eff: np.ndarray,
     offset_cells: float = 2.0,
+    obstacle: np.ndarray | None = None,
 ) -> SurfaceLoad:
     """Pressure and shear force and pitching moment on ``body`` at ``pose`` from the flow fields.
 
@@ -229,36 +295,21 @@ def surface_load(
         u, w: face velocities (m/s).
         mu_eff: cell effective viscosity (Pa s).
         offset_cells: sampling offset ``delta`` in cell sizes (outside the penalisation band).
+        obstacle: the static solid's polygon (the ramp plate) that no sample may lie in, or None.
     """
-    dx, dz = grid.spacing
-    xb, zb, nxb, nzb, ds = _body_quadrature(body.polygon.tobytes(), len(body.polygon), 0.5 * min(dx, dz))
-    c, s_ = np.cos(pose[2]), np.sin(pose[2])
-    x, z = pose[0] + c * xb + s_ * zb, pose[1] - s_ * xb + c * zb
-    nx, nz = c * nxb + s_ * nzb, -s_ * nxb + c * nzb
-    delta = offset_cells * max(dx, dz)
-    xs, zs = x + delta * nx, z + delta * nz
-    dpdx = np.zeros(grid.face_shape(0))
-    dpdx[1:-1] = diff(p, 0) / dx
-    dpdx[0], dpdx[-1] = dpdx[1], dpdx[-2]
-    dpdz = np.zeros(grid.face_shape(1))
-    dpdz[:, 1:-1] = diff(p, 1) / dz
-    dpdz[:, 0], dpdz[:, -1] = dpdz[:, 1], dpdz[:, -2]
-    at_c = bilinear_weights(grid, grid.shape, None, xs, zs)
-    at_u = bilinear_weights(grid, dpdx.shape, 0, xs, zs)
-    at_w = bilinear_weights(grid, dpdz.shape, 1, xs, zs)
-    ps = bilinear_at(p, at_c) - delta * (nx * bilinear_at(dpdx, at_u) + nz * bilinear_at(dpdz, at_w))
-    us, ws = bilinear_at(u, at_u), bilinear_at(w, at_w)
-    ub, wb = body.point_velocity(x, z, pose)
-    tx, tz = -nz, nx
+    sm = SurfaceSamples.of(grid, body, pose, offset_cells, obstacle)
+    ps = sm.surface_pressure(grid, p)
+    us, ws = bilinear_at(u, sm.at_u), bilinear_at(w, sm.at_w)
+    ub, wb = body.point_velocity(sm.x, sm.z, pose)
+    tx, tz = -sm.nz, sm.nx
     slip = (us - ub) * tx + (ws - wb) * tz
-    tau = bilinear_at(mu_eff, at_c) * slip / delta
-    fxq = (-ps * nx + tau * tx) * ds
-    fzq = (-ps * nz + tau * tz) * ds
-    rx, rz = x - pose[0], z - pose[1]
+    tau = bilinear_at(mu_eff, sm.at_c) * slip / sm.delta
+    fxq = (-ps * sm.nx + tau * tx) * sm.ds
+    fzq = (-ps * sm.nz + tau * tz) * sm.ds
     return SurfaceLoad(
         fx=float(np.sum(fxq)),
         fz=float(np.sum(fzq)),
-        my=float(np.sum(rz * fxq - rx * fzq)),
-        fx_pressure=float(np.sum(-ps * nx * ds)),
-        fz_pressure=float(np.sum(-ps * nz * ds)),
+        my=float(np.sum(sm.rz * fxq - sm.rx * fzq)),
+        fx_pressure=float(np.sum(-ps * sm.nx * sm.ds)),
+        fz_pressure=float(np.sum(-ps * sm.nz * sm.ds)),
     )

@@ -20,7 +20,7 @@ from egress_msgs_py import codec, qos, telemetry, topics
 from egress_msgs_py.payloads import Channels, VehicleLoads
 from egress_msgs_py.ros_node import ContractNode, run_node
 
-from .flow_solver import FlowBlowUp
+from .flow_solver import BodyOutsideDomain, FlowBlowUp
 from .projection import PressureSolveError
 from .rigid_body import Loads, NumericalBlowUp, VehicleBodies
 from .water import Water
@@ -80,7 +80,7 @@ class FlowNode(ContractNode):
             return
         try:
             stats = self._advance(loads)
-        except (NumericalBlowUp, FlowBlowUp, PressureSolveError, ValueError) as exc:
+        except (NumericalBlowUp, FlowBlowUp, BodyOutsideDomain, PressureSolveError, ValueError) as exc:
             self.fail(f"step {self.k}: {exc}")
             return
         self.k += 1
@@ -106,7 +106,8 @@ class FlowNode(ContractNode):
                      telemetry.FLOW_MAX_CFL: np.array([r.max_cfl]),
                      telemetry.WATER_VOLUME_DRIFT: np.array([r.volume_drift]),
                      telemetry.HULL_FLOW_FORCE: wl.hull_force, telemetry.THRUST_FORCE: wl.thrust_force,
-                     telemetry.PROP_SHAFT_TORQUE: wl.shaft_torque}
+                     telemetry.PROP_SHAFT_TORQUE: wl.shaft_torque,
+                     telemetry.HULL_ADDED_MASS: np.diag(self.water.added_mass)[[0, 2, 4]]}
         self.bodies.step(self.dt, loads)
         if self.water is not None:
             wet = self.water.wheel_submerged_fraction(self.bodies)

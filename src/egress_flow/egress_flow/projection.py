@@ -164,28 +164,31 @@ class Projection:
             self._band[self._bw - stride, i_hi] = o
 
     # ----------------------------------------------------------------- solve
-    def _pcg(self, b: np.ndarray, x0: np.ndarray, dt: float) -> tuple[np.ndarray, int]:
+    def _pcg(self, b: np.ndarray, x0: np.ndarray, lim: float | np.ndarray) -> tuple[np.ndarray, int]:
+        """Preconditioned CG on each column of ``b`` (cells x right-hand sides), together, until every
+        column's largest residual is at most ``lim`` (per column)."""
         A = self._A
         x = x0.copy()
         r = b - A @ x
-        lim = self.tol / dt
-        if np.max(np.abs(r)) <= lim:
+        if np.all(np.max(np.abs(r), axis=0) <= lim):
             return x, 0
         z = dpbtrs(self._chol, r, lower=0)[0]
         p = z.copy()
-        rz = r @ z
+        rz = np.einsum("ij,ij->j", r, z)
         for it in range(1, self.max_iter + 1):
             Ap = A @ p
-            step = rz / (p @ Ap)
+            pAp = np.einsum("ij,ij->j", p, Ap)
+            step = np.divide(rz, pAp, out=np.zeros_like(rz), where=pAp != 0.0)  # a converged column stays put
             x += step * p
             r -= step * Ap
-            if np.max(np.abs(r)) <= lim:
+            if np.all(np.max(np.abs(r), axis=0) <= lim):
                 return x, it
             z = dpbtrs(self._chol, r, lower=0)[0]
-            rz_new = r @ z
-            p = z + (rz_new / rz) * p
+            rz_new = np.einsum("ij,ij->j", r, z)
+            p = z + np.divide(rz_new, rz, out=np.zeros_like(rz), where=rz != 0.0) * p
             rz = rz_new
-        raise PressureSolveError(int(np.argmax(np.abs(r))), float(np.max(np.abs(r))), self.max_iter)
+        worst = np.abs(r).max(axis=1)
+        raise PressureSolveError(int(np.argmax(worst)), float(worst.max()), self.max_iter)
 
     def project(
         self,
@@ -237,7 +240,7 @@ class Projection:
         refactored = self._chol is None or self._stale
         if refactored:
             self._factor()
-        p, its = self._pcg(b, self.last_pressure.ravel(), dt)
+        p, its = self._pcg(b[:, None], self.last_pressure.reshape(-1, 1), self.tol / dt)
         self._stale = its > self.refactor_after
         p = p.reshape(g.shape)
         self.last_pressure = p
@@ -255,6 +258,18 @@ class Projection:
             vel.append(u)
         resid = float(np.max(np.abs(divergence(g, vel))))
         return vel, p, ProjectionStats(its, refactored, resid)
+
+    def solve(self, b: np.ndarray, rtol: float = 1e-4) -> np.ndarray:
+        """Solve the matrix of the last :meth:`project` for right-hand sides ``b`` (cell fields stacked on
+        a last axis), from a zero start, to a largest residual of ``rtol`` times each one's largest entry:
+        the linear response of the pressure to a change of the right-hand side, e.g. of a solid's
+        prescribed face flux (:mod:`egress_flow.added_mass`).  Returns the solutions in ``b``'s shape.
+        """
+        if self._chol is None:
+            raise RuntimeError("Projection.solve needs a projection first (no matrix is assembled)")
+        cols = np.asarray(b, dtype=float).reshape(self._A.shape[0], -1)
+        x, _ = self._pcg(cols, np.zeros_like(cols), rtol * np.max(np.abs(cols), axis=0))
+        return x.reshape(np.shape(b))
 
     def _factor(self) -> None:
         chol, info = dpbtrf(self._band, lower=0)

@@ -10,10 +10,13 @@ the flow of the window. One step per window is the flow advanced within each cou
 * the hull is a moving immersed body of the 2-D flow (:mod:`egress_flow.immersed`); its force and
   pitching moment per unit span come from the flow's pressure and shear and are scaled by the hull
   beam (the 2-D span assumption of :mod:`egress_flow.flow_solver`). Buoyancy is part of that
-  pressure force; nothing is added by hand. The hull's added mass, which in this plane is about
-  2.5 times its own mass in heave, is measured from the flow once at the start
-  (:meth:`FlowSolver.probe_added_mass`) and handed to the rigid-body core for the implicit
-  added-mass correction;
+  pressure force; nothing is added by hand. The hull's added mass, which afloat in this plane is
+  about 2.5 times its own mass in heave, many times that over the ramp plate and zero out of the
+  water, is the operator a flow advance measures from its own first projection
+  (:mod:`egress_flow.added_mass`), every ``flow.added_mass_every_steps`` coupling steps; it is handed
+  to the rigid-body core with the loads for the implicit added-mass correction, which is then exact
+  for the linear part of the flow's response (up to the operator's change since it was measured) and
+  so stable however light the hull is against the water it moves;
 * the two propellers (Table 1: side by side at one x and z) are one actuator disc of the plane
   carrying both thrusts per unit span, T = K_T(J) ρ n² D⁴ each at the advance speed the flow
   samples ahead of the disc (:mod:`egress_flow.propeller`); the thrust the water takes (scaled by
@@ -119,16 +122,17 @@ class Water:
         self.prop_sense = np.array([1.0 if hand == "right" else -1.0 for hand in p["propeller.rotation"]])
         self.prop_length = p["propeller.axial_length_m"]
         self.window_steps = p["flow.window_steps"]
+        self.added_mass_every = p["flow.added_mass_every_steps"]
         self.window = self.window_steps * p["sim.dt_s"]
         self.solver = FlowSolver(self.config, [self._immersed(bodies)])
-        A3 = self.solver.probe_added_mass(self._immersed(bodies), self.window) * self.beam
         self.added_mass = np.zeros((6, 6))
-        self.added_mass[np.ix_([0, 2, 4], [0, 2, 4])] = 0.5 * (A3 + A3.T)  # an added-mass matrix is symmetric
+        """The hull's added mass (generalised speeds 0-5) of the last flow advance, for the loads it holds."""
         self.advance_speed = float(bodies.u[0])
         self.prop_wet = 1.0
         self._steps = 0  # coupling steps taken
         self._window_u = bodies.u[0:6].copy()  # hull speeds at the start of the last window (first: the initial)
         self._held: _Window | None = None
+        self._measured_at: int | None = None  # coupling step of the last added-mass measurement
         self._eta: tuple[int, np.ndarray, np.ndarray] | None = None  # (flow step count, x, z) outside the hull
 
     # ------------------------------------------------------------------ geometry
@@ -216,8 +220,15 @@ class Water:
         thrusts, open_torques = disc_loads(self.open_water, n, np.full(n.shape, self.advance_speed), 2 * self.r_tip,
                                            self.rho)
         disc = self._disc(b, float(np.sum(thrusts)) / self.beam)
-        res = self.solver.advance(self.window, [self._immersed(b)], [disc] if n.size else [])
+        # at the first window start at least added_mass_every coupling steps after the last measurement
+        measure = self._measured_at is None or self._steps - self._measured_at >= self.added_mass_every
+        res = self.solver.advance(self.window, [self._immersed(b)], [disc] if n.size else [], measure_added_mass=measure)
         load = res.loads["hull"]
+        if measure:
+            self._measured_at = self._steps
+            A3 = res.added_mass["hull"] * self.beam
+            self.added_mass = np.zeros((6, 6))
+            self.added_mass[np.ix_([0, 2, 4], [0, 2, 4])] = 0.5 * (A3 + A3.T)  # an added-mass matrix is symmetric
         thrust, torques = 0.0, np.zeros(n.shape)
         if res.discs:
             d = res.discs[0]

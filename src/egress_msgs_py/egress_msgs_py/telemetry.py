@@ -30,6 +30,7 @@ WATER_VOLUME_DRIFT = "water_volume_drift"  # relative, against the initial water
 HULL_FLOW_FORCE = "hull_flow_force_N"  # world (x, y, z): pressure and shear of the flow on the hull, 3-D
 THRUST_FORCE = "thrust_force_N"  # world (x, y, z): both propellers' thrust on the hull
 PROP_SHAFT_TORQUE = "prop_shaft_torque_Nm"  # per propeller: K_Q rho n^2 D^5 times the wetted fraction
+HULL_ADDED_MASS = "hull_added_mass"  # (surge kg, heave kg, pitch kg m^2): the diagonal the flow advance measured
 
 # Flow telemetry (/egress/flow_telemetry), every flow.telemetry_every_steps steps (world coordinates).
 FREE_SURFACE_X = "free_surface_x_m"

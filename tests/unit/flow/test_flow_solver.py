@@ -222,23 +222,6 @@ def test_thin_ramp_is_refused():
         FlowConfig(length=12.0, height=4.0, cells_x=48, cells_z=16, water_level=2.5, ramp=RampSpec(6.0, 1.0, 25.0, 2.0, 0.2))
 
 
-def test_probed_added_mass_of_a_floating_box():
-    """Heave added mass of a floating box (B = 0.6 m, draft 0.2 m) at the impulsive limit: of the order of
-    rho pi (B/2)^2 / 2 = 141 kg/m for a half-immersed circle of the same beam (Newman 1977, table 4.1),
-    positive and symmetric in surge/heave; the solver itself does not move."""
-    cfg = FlowConfig(length=3.0, height=1.5, cells_x=60, cells_z=30, water_level=0.8, front="wall")
-    body = RigidBody("box", np.array([(-0.3, -0.2), (0.3, -0.2), (0.3, 0.2), (-0.3, 0.2)]), (1.5, 0.8, 0.0))
-    s = FlowSolver(cfg, [body])
-    for _ in range(5):
-        s.advance(0.01, [body])
-    t = s.time
-    ma = s.probe_added_mass(body, 0.005)
-    assert s.time == t
-    assert 50.0 < ma[1, 1] < 400.0
-    assert ma[0, 0] > 0.0 and ma[2, 2] > 0.0
-    assert abs(ma[0, 1]) < 0.1 * ma[1, 1] and abs(ma[1, 0]) < 0.1 * ma[1, 1]
-
-
 def test_parameter_table_matches_the_config_defaults():
     """The flow.* parameter defaults (egress_msgs_py.params.flow) build exactly FlowConfig()'s defaults."""
     from egress_msgs_py.params import SCHEMA

@@ -39,8 +39,22 @@ def test_floating_box_settles_to_archimedes(tmp_path):
     res = floating_box.run_case(8, tmp_path)
     assert res["passed"], res["errors"]
     assert res["errors"]["draft_rel_error"] < 0.01
-    # the added mass measured from the flow is of the order of the box mass (80 kg/m)
-    assert 30.0 < res["settings"]["added_mass_correction_kgpm"] < 200.0
+    # the added mass measured from the flow afloat is of the order of the box mass (80 kg/m)
+    assert 30.0 < res["added_mass_kgpm"]["last"] < 200.0
+
+
+@pytest.mark.parametrize("density", [500.0, 200.0])
+def test_light_box_released_one_cell_above_the_bottom_rises_and_settles(tmp_path, density):
+    """Released from rest one cell above the tank's bottom wall, fully submerged, the box (m = 80 or 32 kg/m)
+    starts with a heave added mass 2.6 times its afloat value (measured 226 against 87 kg/m: the squeezed
+    gap), which the operator measured every step follows as it rises, breaks the surface (falling to 61 kg/m
+    near its highest) and settles: bounded, at the Archimedes draft (measured 0.6 % and 1.0 % off)."""
+    res = floating_box.run_case(8, tmp_path, duration=6.0, box_density=density, release_gap_cells=1.0)
+    assert not res["errors"]["diverged"]
+    assert res["errors"]["draft_rel_error"] < 0.02
+    assert res["errors"]["final_amplitude_m"] < 0.15 * res["archimedes_draft_m"]
+    am = res["added_mass_kgpm"]
+    assert am["first"] > 2.0 * am["last"]  # the wall's effect on the operator
 
 
 def test_light_box_needs_the_added_mass_correction(tmp_path):

@@ -20,10 +20,11 @@ on the mass ratio only)::
     (m + m_a*) a^{n+1} = F^n + m_a* a^n - m g,
 
 which is exact when m_a* = m_a, is stable for m_a* >= m_a / 2 - m / 2, and leaves every
-equilibrium unchanged (a = 0 gives F = m g).  m_a* is measured from the flow before the
-release: one coupling step with a small imposed heave velocity change dv gives the
-pressure impulse, m_a* = -(F(dv) - F(0)) dt / dv (``FlowSolver.probe_added_mass``).  ``explicit=True`` runs the lagged
-update without the correction (a regression case of the instability).
+equilibrium unchanged (a = 0 gives F = m g).  m_a* is the heave entry of the operator each
+advance measures from its own projection (``FlowStepResult.added_mass``,
+:mod:`egress_flow.added_mass`), so it follows the box as its wetted surface changes.
+``explicit=True`` runs the lagged update without the correction (a regression case of the
+instability).
 
 Reference: Archimedes, d = B rho_b / rho_w relative to the still level far from the box
 (here the mean free surface at the tank walls).  Requirement (issue 4): the mean draft over
@@ -59,10 +60,13 @@ def box(z: float, w: float) -> RigidBody:
 
 
 def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float = 0.005, explicit: bool = False,
-             box_density: float = RHO_BOX) -> dict:
+             box_density: float = RHO_BOX, release_gap_cells: float | None = None) -> dict:
     """Release the box and write heave.csv, floating_box.png and result.json.
 
-    ``box_density`` other than 500 kg/m^3 gives the light-body regression variants of the tests.
+    ``box_density`` other than 500 kg/m^3 gives the light-body regression variants of the tests;
+    ``release_gap_cells`` releases the box from rest with its bottom that many cells above the tank's
+    bottom wall instead (fully submerged, where the squeezed gap multiplies its heave added mass), to rise
+    through the water and the free surface before it settles.
     """
     out = prepare(out)
     cfg = FlowConfig(length=TANK_LENGTH, height=TANK_HEIGHT, cells_x=12 * resolution, cells_z=3 * resolution,
@@ -73,21 +77,24 @@ def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float
     d_eq = B * box_density / f.rho_water
     d0 = 0.8 * d_eq
     z = DEPTH - d0 + 0.5 * B
+    if release_gap_cells is not None:
+        z = release_gap_cells * TANK_HEIGHT / cfg.cells_z + 0.5 * B
+        d0 = DEPTH - (z - 0.5 * B)
     w = 0.0
     solver = FlowSolver(cfg, [box(z, w)])
-    m_a = 0.0 if explicit else max(0.0, float(solver.probe_added_mass(box(z, w), dt_couple)[1, 1]))
     a_prev = 0.0
-    ts, drafts, zs, forces = [], [], [], []
+    ts, drafts, zs, forces, added = [], [], [], [], []
     x_walls = np.array([solver.grid.centres(0)[0], solver.grid.centres(0)[-1]])  # still level, far from the box
     wall = time.perf_counter()
     diverged = False
     while solver.time < duration - 1e-12:
         try:
-            r = solver.advance(dt_couple, [box(z, w)])
+            r = solver.advance(dt_couple, [box(z, w)], measure_added_mass=not explicit)
         except FlowBlowUp:
             diverged = True
             break
         fz = r.loads["box"].fz
+        m_a = 0.0 if explicit else float(r.added_mass["box"][1, 1])
         a = (fz + m_a * a_prev - mass * f.gravity) / (mass + m_a)
         w += dt_couple * a
         z += dt_couple * w
@@ -97,7 +104,8 @@ def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float
         drafts.append(eta - (z - 0.5 * B))
         zs.append(z)
         forces.append(fz)
-        if not np.isfinite(z) or abs(drafts[-1] - d_eq) > B:
+        added.append(m_a)
+        if not (np.isfinite(z) and 0.0 < z - 0.5 * B and z + 0.5 * B < TANK_HEIGHT):  # it left the tank
             diverged = True
             break
     wall = time.perf_counter() - wall
@@ -106,13 +114,13 @@ def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float
     mean_draft = float(np.mean(d_a[tail]))
     err = abs(mean_draft - d_eq) / d_eq
     amp = float(np.max(np.abs(d_a[tail] - mean_draft)))
-    write_csv(out / "heave.csv", ["t_s", "draft_m", "z_m", "fz_Npm"], [ts_a, d_a, zs, forces])
+    write_csv(out / "heave.csv", ["t_s", "draft_m", "z_m", "fz_Npm", "added_mass_kgpm"], [ts_a, d_a, zs, forces, added])
     fig, ax = figure()
     ax.plot(ts_a, d_a, label=f"flow solver ({resolution} cells per B)")
     ax.axhline(d_eq, color="k", ls="--", label="Archimedes draft")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("draft (m)")
-    ax.set_title(f"floating box: mean draft error {100 * err:.2f} % (m_a* = {m_a:.1f} kg/m)")
+    ax.set_title(f"floating box: mean draft error {100 * err:.2f} % (m_a* {min(added):.0f}-{max(added):.0f} kg/m)")
     ax.legend()
     save(fig, out / "floating_box.png")
     result = {
@@ -122,7 +130,8 @@ def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float
         "resolution_meaning": "cells across the box width B = 0.4 m",
         "settings": {"duration_s": duration, "coupling_step_s": dt_couple, "box_density": box_density, "initial_draft_m": d0,
                      "tank_length_m": TANK_LENGTH, "damping_zone_m": BEACH, "damping_rate_per_s": BEACH_RATE,
-                     "added_mass_correction_kgpm": m_a, "explicit": explicit, "cfl": cfg.cfl},
+                     "release_gap_cells": release_gap_cells, "explicit": explicit, "cfl": cfg.cfl},
+        "added_mass_kgpm": {"first": added[0], "last": added[-1], "min": min(added), "max": max(added)},
         "errors": {"draft_rel_error": err, "final_amplitude_m": amp, "diverged": diverged},
         "error": err,
         "requirements": {"draft_rel_error": 0.01, "final_amplitude_over_draft": 0.01},

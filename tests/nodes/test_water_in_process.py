@@ -68,7 +68,7 @@ def test_water_volume_is_conserved_and_flow_telemetry_recorded(floating):
     assert info["topics"][topics.FLOW_TELEMETRY]["count"] == -(-summary["steps"] // every)
     _, _, raw = next(bag.raw_messages(prep.bag_dir, topics.FLOW_TELEMETRY))
     tel = codec.decode_channels(deserialize_message(raw, JointState), "FlowTelemetry")
-    nx, nz = tel.values[telemetry.ALPHA_SHAPE].astype(int)
+    nx, nz = tel.values[telemetry.FIELD_X].size, tel.values[telemetry.FIELD_Z].size
     alpha = tel.values[telemetry.ALPHA].reshape(nx, nz)
     assert np.all((alpha >= 0) & (alpha <= 1)) and alpha[:, 0].min() > 0.99  # water at the bottom
     z = tel.values[telemetry.FREE_SURFACE_Z]

@@ -5,7 +5,8 @@ at t_k (with the free surface at the wheels, the wheels' flow torques and the
 propellers' wetted fractions when the water is on); on the vehicle loads for
 t_k it advances the water and the bodies to t_k+1 and reports step done,
 stamped t_k+1. Every ``flow.telemetry_every_steps`` it publishes the free
-surface and a down-sampled water fraction on /egress/flow_telemetry.
+surface and the water fraction and velocity at cell centres, down-sampled
+(:mod:`.field_sampling`), on /egress/flow_telemetry.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from egress_msgs_py import codec, qos, telemetry, topics
 from egress_msgs_py.payloads import Channels, VehicleLoads
 from egress_msgs_py.ros_node import ContractNode, run_node
 
+from .field_sampling import block_centres, block_counts, block_mean, cell_velocity
 from .flow_solver import FlowBlowUp
 from .projection import PressureSolveError
 from .rigid_body import Loads, NumericalBlowUp, VehicleBodies
@@ -39,6 +41,11 @@ class FlowNode(ContractNode):
         self._wheel_torque = np.zeros(self.bodies.n)
         self._telemetry_every = p["flow.telemetry_every_steps"]
         self._downsample = p["flow.telemetry_downsample"]
+        if self.water is not None:
+            try:
+                block_counts(self.water.solver.grid.shape, self._downsample)
+            except ValueError as exc:
+                raise ValueError(f"flow.telemetry_downsample: {exc}") from None
         self.k = 0
         self._published_k = -1
         self._states_pub = self.create_publisher(JointState, topics.BODY_STATES, qos.LOCKSTEP)
@@ -115,13 +122,17 @@ class FlowNode(ContractNode):
         return stats
 
     def _publish_flow_telemetry(self) -> None:
-        solver = self.water.solver
-        x = solver.grid.centres(0)
-        alpha = solver.alpha_downsampled(self._downsample)
+        solver, f = self.water.solver, self._downsample
+        g = solver.grid
+        x = g.centres(0)
+        u, w = cell_velocity(solver.u, solver.w)
         values = {telemetry.FREE_SURFACE_X: x + self.water.x0,
                   telemetry.FREE_SURFACE_Z: solver.free_surface_z(x) + self.water.z0,
-                  telemetry.ALPHA_SHAPE: np.array(alpha.shape, dtype=float),
-                  telemetry.ALPHA: alpha.ravel()}
+                  telemetry.FIELD_X: block_centres(g, 0, f) + self.water.x0,
+                  telemetry.FIELD_Z: block_centres(g, 1, f) + self.water.z0,
+                  telemetry.ALPHA: block_mean(solver.alpha, f).ravel(),
+                  telemetry.VELOCITY_X: block_mean(u, f).ravel(),
+                  telemetry.VELOCITY_Z: block_mean(w, f).ravel()}
         msg = Channels(stamp_ns=self.k * self.dt_ns, step=self.k, values=values)
         self._flow_tel_pub.publish(codec.encode_channels(msg, "FlowTelemetry"))
 

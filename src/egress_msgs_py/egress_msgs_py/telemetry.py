@@ -34,5 +34,10 @@ PROP_SHAFT_TORQUE = "prop_shaft_torque_Nm"  # per propeller: K_Q rho n^2 D^5 tim
 # Flow telemetry (/egress/flow_telemetry), every flow.telemetry_every_steps steps (world coordinates).
 FREE_SURFACE_X = "free_surface_x_m"
 FREE_SURFACE_Z = "free_surface_z_m"
-ALPHA_SHAPE = "alpha_shape"  # (columns along x, rows along z) of the down-sampled water fraction
-ALPHA = "alpha"  # the down-sampled water fraction, row-major over (x, z)
+# The fields are cell-centre values averaged over flow.telemetry_downsample^2 cells, row-major over
+# (x, z): element i * len(FIELD_Z) + k is the pixel at (FIELD_X[i], FIELD_Z[k]).
+FIELD_X = "field_x_m"  # x of the pixel centres
+FIELD_Z = "field_z_m"  # z of the pixel centres
+ALPHA = "alpha"  # water volume fraction, 0..1
+VELOCITY_X = "velocity_x_mps"  # flow velocity u along world x
+VELOCITY_Z = "velocity_z_mps"  # flow velocity w along world z

@@ -179,9 +179,14 @@ PARAMS += [
           "default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher (docs/flow.md, 'Flow window')",
           ("flow",), min=1, max=1000),
     Param("flow.telemetry_every_steps", "integer", 50, "-",
-          "coupling steps between two flow-telemetry messages (free surface, down-sampled water fraction)",
-          "10 Hz at the 2 ms step: enough to watch the free surface, a small share of the bag", ("flow",),
+          "coupling steps between two flow-telemetry messages (free surface; water fraction and velocity at cell "
+          "centres)",
+          "10 Hz at the 2 ms step: a vehicle at 5 mph moves 0.22 m (under one 0.25 m cell) between messages, so "
+          "the figures of 'egress report' find a message within 0.05 s of any time asked for", ("flow",),
           min=1, max=100000),
-    Param("flow.telemetry_downsample", "integer", 2, "-", "cells per side averaged into one telemetry pixel",
-          "halves the 160 x 32 default grid to 80 x 16 pixels", ("flow",), min=1, max=64),
+    Param("flow.telemetry_downsample", "integer", 1, "-", "cells per side averaged into one telemetry pixel",
+          "1: the flow figures of 'egress report' show the solver's own 0.25 m cells; averaging 2 x 2 cells merges "
+          "the 0.45 m propeller disc's jet into one pixel and lowered the peak flow speed drawn for the swim onto "
+          "the 25 deg ramp from 4.8 to 4.0 m/s. The three fields of the default grid then add 1.2 MB per simulated "
+          "second to the bag, half as much as the lockstep topics", ("flow",), min=1, max=64),
 ]

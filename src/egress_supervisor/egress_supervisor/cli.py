@@ -6,6 +6,8 @@
     topics, message counts and time span of a recorded bag.
 ``egress bag rerun BAG [--out FILE]``
     convert a bag to a Rerun recording.
+``egress report RUN_DIR [--out DIR] [--times T,T,...]``
+    the egress paper's result figures (PNG) and report.md from a run directory.
 ``egress validate CASE [--resolution N] [--single] --out DIR``
     a validation case of the flow solver at N and 2N cells (order of convergence).
 
@@ -64,6 +66,27 @@ def _cmd_bag_rerun(args: argparse.Namespace) -> int:
     return launch.EXIT_OK
 
 
+def _times(text: str) -> list[float]:
+    """``--times``: comma-separated simulated times in s."""
+    try:
+        return [float(t) for t in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a comma-separated list of times in s, e.g. 0,2.5,8") from None
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from . import report, run_data
+
+    try:
+        data = run_data.read_run(args.run_dir)
+        files = report.write_report(data, args.out or args.run_dir / "report", args.times)
+    except (bag.BagError, report.TimesError) as exc:
+        print(f"egress report: {exc}", file=sys.stderr)
+        return launch.EXIT_BAD_INPUT
+    print(f"egress report: wrote {', '.join(str(f) for f in files)}")
+    return launch.EXIT_OK
+
+
 def _cmd_validate(args: argparse.Namespace) -> int:
     from egress_flow import validation
 
@@ -103,6 +126,13 @@ def parser() -> argparse.ArgumentParser:
     rrd.add_argument("bag", type=Path)
     rrd.add_argument("--out", type=Path, default=None, help="output file (default: BAG/run.rrd)")
     rrd.set_defaults(func=_cmd_bag_rerun)
+    rep = sub.add_parser("report", help="the egress paper's result figures and report.md from a run")
+    rep.add_argument("run_dir", type=Path, help="a run directory written by 'egress run' (bag, params.yaml, summary.json)")
+    rep.add_argument("--out", type=Path, default=None, help="output directory (default: RUN_DIR/report)")
+    rep.add_argument("--times", type=_times, default=None, metavar="T,T,...",
+                     help="snapshot times in s (default: four spread over the run and the time of the greatest "
+                          "extent up the ramp)")
+    rep.set_defaults(func=_cmd_report)
     val = sub.add_parser("validate", help="run a validation case of the flow solver")
     val.add_argument("case", help="hydrostatic, dam_break, floating_box or bollard_pull")
     val.add_argument("--resolution", type=int, default=None, help="cells per characteristic length (docs/flow.md)")

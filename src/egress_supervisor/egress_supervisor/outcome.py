@@ -15,6 +15,15 @@ from egress_msgs_py.frames import pitch_of
 from egress_msgs_py.payloads import BodyStates, Channels
 
 
+def keel_depth(water_z: float, keel_z: float, z_cg: np.ndarray, pitch: np.ndarray) -> np.ndarray:
+    """Draft: depth of the keel below the still-water line at the CG's station, m.
+
+    ``water_z - (z_cg + keel_z cos(pitch))``, with ``keel_z`` the keel's hull-frame z (negative) and
+    pitch positive bow down (docs/architecture.md, "Frames and units").
+    """
+    return water_z - (np.asarray(z_cg) + keel_z * np.cos(pitch))
+
+
 class Outcome:
     """Base: decides nothing, reports nothing."""
 
@@ -158,9 +167,9 @@ class Swim(Outcome):
 
     def update(self, t_s: float, states: BodyStates, tel: Channels, done: Channels) -> bool:
         pitch = float(pitch_of(states.hull_quaternion))
-        keel = states.hull_position[2] + self.keel_z * np.cos(pitch)
+        draft = float(keel_depth(self.water_z, self.keel_z, states.hull_position[2], pitch))
         thrust = float(np.linalg.norm(done.values[tm.THRUST_FORCE])) if tm.THRUST_FORCE in done.values else 0.0
-        self.samples.append((t_s, float(states.hull_velocity[0]), self.water_z - keel, pitch, thrust))
+        self.samples.append((t_s, float(states.hull_velocity[0]), draft, pitch, thrust))
         if self.ramp_ahead and np.any(tel.values[tm.NORMAL_FORCE][self.front] > 0.0):
             self.contact_at = t_s
             return True

@@ -1,4 +1,4 @@
-"""``egress report`` on short real runs (water on and off)."""
+"""``egress report`` and the Rerun export's flow entities, on short real runs (water on and off)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,8 @@ import matplotlib.image
 import numpy as np
 import pytest
 
-from egress_supervisor import cli, launch, report, run_data
+from egress_msgs_py import topics
+from egress_supervisor import bag, cli, launch, report, rerun_export, run_data
 
 WATER = np.array(report.WATER_RGB)
 HULL = float(report.HULL_FACE)
@@ -111,3 +112,20 @@ def test_bad_run_directories_and_times_get_one_line_and_exit_2(wet, dry, tmp_pat
         assert cli.main(["report", *args, "--out", str(tmp_path / "out")]) == launch.EXIT_BAD_INPUT, args
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and err.startswith("egress report: ") and words in err, err
+
+
+def test_rerun_export_shows_the_water_fraction_and_free_surface(wet, tmp_path):
+    import rerun.chunk
+
+    out = rerun_export.export(wet, tmp_path / "wet.rrd")
+    store = rerun.chunk.RrdReader(out).store()
+    rows = {line.split()[0]: line for line in store.summary().splitlines()}
+    frames = bag.info(wet)["topics"][topics.FLOW_TELEMETRY]["count"]
+    assert f"rows={frames}" in rows["/flow/alpha"] and f"rows={frames}" in rows["/flow/free_surface"]
+    # The image and the strips share pixel coordinates: still water at z = 0 is 3 m (12 cells) below the top.
+    frame = run_data.flow_frames(wet)[0]
+    image, (strip, *_) = rerun_export.water_image(frame), rerun_export.surface_strips(frame)
+    col = 4  # 1 m from the aft boundary, far from the hull
+    assert strip[col, 1] == pytest.approx(12.0, abs=0.05)
+    np.testing.assert_array_equal(image[11, col], [255, 255, 255])
+    np.testing.assert_array_equal(image[12, col], np.round(255 * WATER))

@@ -5,7 +5,11 @@ is the lockstep time. Entities:
 
 * ``world/hull`` (transform of the hull CG) with ``world/hull/body`` (a box of the hull's size),
   ``world/wheels`` (wheel centres, drawn with the tyre radius), ``world/substrate`` (the ramp profile);
-* ``plots/hull/*`` (speed, heave, pitch) and ``plots/wheels/*`` (every per-wheel telemetry channel).
+* ``plots/hull/*`` (speed, heave, pitch) and ``plots/wheels/*`` (every per-wheel telemetry channel);
+* with the water on, at every flow-telemetry message: ``flow/alpha`` (an image of the water fraction,
+  water blue and air white as in ``egress report``'s free-surface figure, one pixel per telemetry pixel,
+  z up) and ``flow/free_surface`` (the free surface as line strips in that image's pixel coordinates,
+  so a 2-D view of ``flow`` overlays them).
 """
 
 from __future__ import annotations
@@ -14,27 +18,32 @@ from pathlib import Path
 
 import numpy as np
 import rerun as rr
-from rclpy.serialization import deserialize_message
-from sensor_msgs.msg import JointState
 
-from egress_msgs_py import codec, topics
+from egress_msgs_py import topics
 from egress_msgs_py.frames import pitch_of
-from egress_msgs_py.params import read_scenario
-from egress_msgs_py.payloads import BodyStates
 
 from . import bag
+from .report import WATER_RGB
+from .run_data import FlowFrame, body_states, channels, flow_frames, run_params
 
 HULL_HALF_SIZE = (3.9, 1.5, 1.05)  # drawing only: about the Table 1 hull (docs/hydrostatics.md)
 
 
-def _joint_states(bag_dir: Path, topic: str) -> list[JointState]:
-    return [deserialize_message(raw, JointState) for _, _, raw in bag.raw_messages(bag_dir, topic)]
+def water_image(frame: FlowFrame) -> np.ndarray:
+    """The water fraction as an RGB image (rows from the top of the domain down, columns along x), uint8."""
+    a = np.clip(frame.alpha.T[::-1], 0.0, 1.0)[..., None]
+    return np.round(255.0 * ((1.0 - a) + a * np.asarray(WATER_RGB))).astype(np.uint8)
 
 
-def _run_params(bag_dir: Path) -> dict:
-    """The run's resolved parameters (``params.yaml`` beside the bag), or {} for a bag without them."""
-    f = bag_dir / "params.yaml"
-    return read_scenario(f) if f.exists() else {}
+def surface_strips(frame: FlowFrame) -> list[np.ndarray]:
+    """The free surface in the pixel coordinates of :func:`water_image`, one strip per run of wet columns."""
+    dx, dz = frame.x[1] - frame.x[0], frame.z[1] - frame.z[0]
+    col = (frame.surface_x - (frame.x[0] - dx / 2)) / dx
+    row = ((frame.z[-1] + dz / 2) - frame.surface_z) / dz
+    wet = np.isfinite(row)
+    breaks = np.flatnonzero(np.diff(wet.astype(int))) + 1
+    return [np.column_stack([c, r]) for c, r, w in zip(np.split(col, breaks), np.split(row, breaks),
+                                                        np.split(wet, breaks)) if w[0] and c.size > 1]
 
 
 def export(bag_dir: str | Path, out: str | Path | None = None) -> Path:
@@ -45,11 +54,11 @@ def export(bag_dir: str | Path, out: str | Path | None = None) -> Path:
     """
     bag_dir = Path(bag_dir)
     out = Path(out) if out else bag_dir / "run.rrd"
-    states = [codec.decode_arrays(m, BodyStates) for m in _joint_states(bag_dir, topics.BODY_STATES)]
+    states = body_states(bag_dir)
     if not states:
         raise bag.BagError(f"'{bag_dir}' holds no {topics.BODY_STATES} messages to show")
-    telemetry = [codec.decode_channels(m, "VehicleTelemetry") for m in _joint_states(bag_dir, topics.VEHICLE_TELEMETRY)]
-    params = _run_params(bag_dir)
+    t_tel, telemetry = channels(bag_dir, topics.VEHICLE_TELEMETRY, "VehicleTelemetry")
+    params = run_params(bag_dir) if (bag_dir / "params.yaml").exists() else {}
     t = np.array([s.stamp_ns for s in states]) * 1e-9
     times = [rr.TimeColumn("sim_time", duration=t)]
     rec = rr.RecordingStream("egress", recording_id=bag_dir.name)
@@ -80,12 +89,13 @@ def export(bag_dir: str | Path, out: str | Path | None = None) -> Path:
     for name, values in (("speed_mps", np.linalg.norm(vel, axis=1)), ("forward_speed_mps", vel[:, 0]),
                          ("heave_m", pos[:, 2]), ("pitch_deg", pitch)):
         rec.send_columns(f"plots/hull/{name}", indexes=times, columns=rr.Scalars.columns(scalars=values))
-    if telemetry:
-        t_tel = [rr.TimeColumn("sim_time", duration=np.array([c.stamp_ns for c in telemetry]) * 1e-9)]
-        for channel in telemetry[0].values:
-            values = np.array([c.values[channel] for c in telemetry])
-            if values.ndim == 2 and values.shape[1]:
-                rec.send_columns(f"plots/wheels/{channel}", indexes=t_tel,
-                                 columns=rr.Scalars.columns(scalars=values).partition([values.shape[1]] * len(values)))
+    for channel, values in telemetry.items():
+        if values.shape[1]:
+            rec.send_columns(f"plots/wheels/{channel}", indexes=[rr.TimeColumn("sim_time", duration=t_tel)],
+                             columns=rr.Scalars.columns(scalars=values).partition([values.shape[1]] * len(values)))
+    for frame in flow_frames(bag_dir):
+        rec.set_time("sim_time", duration=frame.t)
+        rec.log("flow/alpha", rr.Image(water_image(frame)))
+        rec.log("flow/free_surface", rr.LineStrips2D(surface_strips(frame), colors=[(0, 0, 0)]))
     rec.flush()
     return out

@@ -445,14 +445,6 @@ class FlowSolver:
         """Pressure (Pa) at points (bilinear)."""
         return bilinear(self.grid, self.p, None, x, z)
 
-    def alpha_downsampled(self, factor: int) -> np.ndarray:
-        """alpha averaged over blocks of factor x factor cells (telemetry)."""
-        if not (isinstance(factor, int) and factor >= 1):
-            raise ValueError(f"down-sampling factor {factor!r} is not allowed: expected an integer >= 1")
-        nx, nz = (s // factor * factor for s in self.grid.shape)
-        a = self.alpha[:nx, :nz]
-        return a.reshape(nx // factor, factor, nz // factor, factor).mean(axis=(1, 3))
-
     # ------------------------------------------------------------- solids
     def _solids(self, bodies: Sequence[RigidBody], poses: Sequence[tuple[float, float, float]]):
         """Face open fractions and solid fluxes of the ramp and the bodies at their poses, and each body's

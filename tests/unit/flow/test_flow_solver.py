@@ -32,7 +32,6 @@ def test_free_surface_and_sampling():
     s.w[:] = -0.2
     u, w = s.velocity_at(np.array([1.0]), np.array([0.2]))
     assert (u[0], w[0]) == pytest.approx((0.7, -0.2))
-    assert s.alpha_downsampled(2).shape == (10, 5)
 
 
 def test_collapse_conserves_water_and_bounds_alpha():

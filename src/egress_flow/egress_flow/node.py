@@ -1,5 +1,8 @@
 """flow_node: the flow/6DOF side of the lockstep (a thin adapter over the physics modules).
 
+Each step's bodies and loads are checked for divergence (:mod:`.divergence`): a
+blow-up fails the run, naming step, body and quantity, instead of step done.
+
 Per step k (docs/lockstep.md): on ``/clock = t_k`` it publishes the body states
 at t_k (with the free surface at the wheels, the wheels' flow torques and the
 propellers' wetted fractions when the water is on); on the vehicle loads for
@@ -21,11 +24,12 @@ from egress_msgs_py import codec, qos, telemetry, topics
 from egress_msgs_py.payloads import Channels, VehicleLoads
 from egress_msgs_py.ros_node import ContractNode, run_node
 
+from .divergence import DivergenceDetector, Limits
 from .field_sampling import block_centres, block_counts, block_mean, cell_velocity
 from .flow_solver import BodyOutsideDomain, FlowBlowUp
 from .projection import PressureSolveError
 from .rigid_body import Loads, NumericalBlowUp, VehicleBodies
-from .water import Water
+from .water import Water, WaterLoads
 
 
 class FlowNode(ContractNode):
@@ -38,6 +42,7 @@ class FlowNode(ContractNode):
         self.dt = self.dt_ns * 1e-9
         self.bodies = VehicleBodies.from_params(p)
         self.water = Water(p, self.bodies) if p["flow.enabled"] else None
+        self.divergence = DivergenceDetector(Limits.from_params(p))
         self._wheel_torque = np.zeros(self.bodies.n)
         self._telemetry_every = p["flow.telemetry_every_steps"]
         self._downsample = p["flow.telemetry_downsample"]
@@ -86,9 +91,13 @@ class FlowNode(ContractNode):
             self.fail(f"vehicle loads for step {loads.step} while the flow node waits for step {self.k}")
             return
         try:
-            stats = self._advance(loads)
+            stats, water_loads = self._advance(loads)
         except (NumericalBlowUp, FlowBlowUp, BodyOutsideDomain, PressureSolveError, ValueError) as exc:
             self.fail(f"step {self.k}: {exc}")
+            return
+        diverged = self.divergence.check(self.k, self.bodies, loads, water_loads)
+        if diverged:
+            self.fail(diverged)
             return
         self.k += 1
         done = Channels(stamp_ns=self.k * self.dt_ns, step=self.k - 1, values=stats)
@@ -96,10 +105,11 @@ class FlowNode(ContractNode):
         if self.water is not None and (self.k - 1) % self._telemetry_every == 0:
             self._publish_flow_telemetry()
 
-    def _advance(self, vl: VehicleLoads) -> dict[str, np.ndarray]:
-        """Water then bodies from t_k to t_k+1; returns the step statistics."""
+    def _advance(self, vl: VehicleLoads) -> tuple[dict[str, np.ndarray], WaterLoads | None]:
+        """Water then bodies from t_k to t_k+1; returns the step statistics and the water's loads."""
         loads = Loads.from_vehicle(vl)
         stats: dict[str, np.ndarray] = {}
+        wl = None
         if self.water is not None:
             wl = self.water.advance(self.bodies, vl.prop_on, vl.prop_rpm)
             loads.hull_forces = [(wl.hull_force, self.bodies.x.copy()), (wl.thrust_force, wl.thrust_point)]
@@ -120,7 +130,7 @@ class FlowNode(ContractNode):
             wet = self.water.wheel_submerged_fraction(self.bodies)
             self._wheel_torque = self.water.wheel_flow_torque(np.asarray(vl.wheel_spin_rate), wet)
         stats[telemetry.RIGID_ITERATIONS] = np.array([float(self.bodies.last_iterations)])
-        return stats
+        return stats, wl
 
     def _publish_flow_telemetry(self) -> None:
         solver, f = self.water.solver, self._downsample

@@ -179,7 +179,7 @@ class SupervisorNode(ContractNode):
             "steps": self.lockstep.k,
             "sim_time_s": self._sim_ns() * 1e-9,
             "wall_time_s": time.monotonic() - self._t_run,
-            "outcome": self.evaluator.result(),
+            "outcome": self._outcome(status),
             "bag": str(self.bag_dir),
             "ros_domain_id": int(os.environ.get("ROS_DOMAIN_ID", "0")),
             "message_counts": dict(self.recorder.counts),
@@ -187,6 +187,15 @@ class SupervisorNode(ContractNode):
         (self.bag_dir / "summary.json").write_text(json.dumps(self.summary, indent=2) + "\n")
         log = self.get_logger().info if status == "succeeded" else self.get_logger().error
         log(f"run {self.run_id} {status}: {reason}")
+
+    def _outcome(self, status: str) -> dict[str, Any]:
+        """summary.json's outcome: the evaluator's, or for a failed run ``{"decided": false, "partial": ...}``.
+
+        A failed run decides nothing, whatever its evaluator saw: the steps before a blow-up or a lost
+        node are no verdict, so its figures are kept only under ``partial`` (docs/architecture.md).
+        """
+        result = self.evaluator.result()
+        return result if status == "succeeded" else {"decided": False, "partial": result}
 
 
 def main(args: list[str] | None = None) -> int:

@@ -375,6 +375,9 @@ def _outcome_sentence(data: RunData) -> str:
     s, p = data.summary, data.params
     out = s.get("outcome") or {}
     kind = p["outcome.kind"]
+    if "partial" in out:  # a failed run decides nothing (docs/architecture.md, "Failure handling")
+        return ("No outcome: the run failed before deciding it; the table gives the evaluator's figures up to "
+                "the failure.")
     if kind == "ramp_climb" and out:
         verdict = "climbed" if out.get("climbed") else ("did not climb" if out.get("decided") else "had not climbed (undecided)")
         return (f"The vehicle {verdict} the {out['ramp_angle_deg']:g} deg ramp: the front axle reached "
@@ -401,6 +404,7 @@ def write_markdown(data: RunData, snaps: Sequence[Snapshot], figures: Sequence[s
     if s["status"] != "succeeded":
         lines += [f"**The run failed:** {s.get('reason', '')}. The figures show it up to its last recorded step.", ""]
     out = s.get("outcome") or {}
+    out = out.get("partial", out)
     if out:
         lines += ["| outcome | value |", "|---|---|"]
         lines += [f"| `{k}` | {v:.6g} |" if isinstance(v, float) else f"| `{k}` | {v} |" for k, v in out.items()]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -63,3 +64,13 @@ def test_silhouette_is_the_hull_profile_pitched_about_its_cg():
     np.testing.assert_allclose(world[:, 1], cg[2] + body @ water_normal(pitch), atol=1e-12)
     np.testing.assert_allclose(np.linalg.norm(world - cg[[0, 2]], axis=1), np.linalg.norm(body, axis=1), atol=1e-12)
     assert world[:, 1].argmax() == 3  # the bow's deck corner is highest when the bow is up
+
+
+def test_a_failed_run_reports_no_verdict_only_the_figures_up_to_the_failure(tmp_path):
+    partial = {"climbed": False, "decided": False, "max_extent_m": 3.0, "ramp_angle_deg": 25.0}
+    data = dataclasses.replace(climb_and_slide(), summary={"status": "failed", "reason": "step 7: ...",
+                                                           "outcome": {"decided": False, "partial": partial}})
+    report.write_markdown(data, report.snapshots(data), [], tmp_path / "report.md")
+    md = (tmp_path / "report.md").read_text()
+    assert "No outcome: the run failed before deciding it" in md and "did not climb" not in md
+    assert "| `max_extent_m` | 3 |" in md and "`partial`" not in md

@@ -198,3 +198,41 @@ PARAMS += [
           "the 25 deg ramp from 4.8 to 4.0 m/s. The three fields of the default grid then add 1.2 MB per simulated "
           "second to the bag, half as much as the lockstep topics", ("flow",), min=1, max=64),
 ]
+
+# ============================================================================ divergence (flow node)
+# The checks that fail a run which has blown up (egress_flow.divergence; docs/architecture.md). Measured
+# on the shipped scenarios with the detector's own quantities: the dry ramps, drop_test, swim_5mph and
+# swim_to_ramp_25deg (to 9 s, and with the ramp-climb outcome to 14 s); W: the vehicle's weight.
+PARAMS += [
+    Param("divergence.flip_steps", "integer", 5, "-",
+          "consecutive steps at which one load component flips its sign and grows before the run fails",
+          "above the floor the shipped scenarios never flip with growth more than 2 steps in a row (dry ramps 1, "
+          "drop test 0, swims 2, also as the hull's flow force rings at 7.7 W on reaching the ramp plate); the "
+          "floating Table 1 hull without its added-mass correction grows 2.4x (m_a/m) per flip and fails at its "
+          "5th, 10 steps in", ("flow",), min=2, max=1000),
+    Param("divergence.flip_growth", "double", 1.1, "-",
+          "least growth of a load component's magnitude at each of those sign flips",
+          "a load alternating in sign at every step without decaying is no physical load (the vehicles' fastest "
+          "modes are below 30 Hz against the 250 Hz a 2 ms step resolves); a late-coupled added mass grows by "
+          "m_a/m per step (2.4 for the floating Table 1 hull), 1.1 also catches much milder instabilities",
+          ("flow",), min=1.0, max=100.0),
+    Param("divergence.flip_floor", "double", 1e-3, "-",
+          "least magnitude of a flipping load component, as a fraction of the vehicle's weight (times the lever "
+          "arm for a torque)", "0.3 kN for the 30 t vehicle: round-off about zero alternates and grows by chance "
+          "(the powertrain torque's x component made runs of 4 such flips in swim_5mph)", ("flow",),
+          min=0.0, max=100.0),
+    Param("divergence.speed_factor", "double", 2.0, "-",
+          "a body faster than this times the scenario's speed scale (initial speed + fall over its height + "
+          "propulsion's top speed) fails the run",
+          "the scale bounds the hull's speed term by term; 2 covers a wheel swinging about the hull (travel rate, "
+          "rotation); the shipped scenarios reach at most 0.14 of the scale (a wheel on the 35 deg ramp)",
+          ("flow",), min=1.0, max=1000.0),
+    Param("divergence.load_factor", "double", 100.0, "-",
+          "a load above this times the vehicle's weight (a torque: times its lever arm) fails the run, from the "
+          "run's second step on",
+          "13 times the largest load of the shipped scenarios (7.7 W: the flow on the hull of swim_to_ramp_25deg "
+          "as it reaches the ramp plate; 1.3 W: a drop-test tyre at touchdown); an impact on the stiffest spring "
+          "of the models, v sqrt(k m) (two 5 MN/m bump stops under the 30 t vehicle: 1.9 W per m/s), reaches it "
+          "at 54 m/s. Step 0 is exempt: still water meets a hull's initial speed as an impulse m_a v_0 / dt "
+          "(14 W in swim_to_ramp_25deg), the larger the shorter the step", ("flow",), min=1.0, max=1e6),
+]

@@ -131,8 +131,9 @@ PARAMS: list[Param] = [
     Param("powertrain.torque_ratio_limit", "double", 0.375, "-",
           "torque distribution ratio limit: largest share of the available torque T_AP one wheel may take",
           T1 + " (0.375; read as a share of the total, three times the equal share 1/8)", V, min=0.0, max=1.0),
+    # The flow node bounds the vehicle's speed with ω_lim (egress_flow.divergence).
     Param("powertrain.omega_lim_rpm", "double", 500.0, "rev/min", "wheel rotational speed upper limit ω_lim", T1,
-          V, min=0.0, max=1e5),
+          ("flow", "vehicle"), min=0.0, max=1e5),
     Param("powertrain.target_slip", "double", 0.25, "-", "target slip i_tar", T1, V, min=1e-3, max=0.999),
     Param("powertrain.slip_rule", "string", "limit", "-",
           "target-slip rule: 'printed' (no torque while slip < i_tar, as printed) or 'limit' (no torque beyond "

@@ -73,10 +73,12 @@ def test_an_unstable_coupling_in_separate_processes_exits_1_with_an_undecided_cl
                "launch._NODE_MODULES['flow_node'] = 'uncorrected_flow_node'\nsys.exit(cli.main(sys.argv[1:]))")
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(HERE), *filter(None, [os.environ.get("PYTHONPATH")])]))
     res = subprocess.run([sys.executable, "-c", run_cli, "run", str(scenarios / "swim_5mph.yaml"), "--duration", "2",
-                          "--set", "outcome.kind=ramp_climb", "--out", str(tmp_path)],
+                          "--set", "outcome.kind=ramp_climb", "--out", str(tmp_path),
+                          "--quiet", "--progress-every", "0.1"],
                          capture_output=True, text=True, timeout=300, env=env)
     assert res.returncode == 1, res.stderr
-    printed = json.loads(res.stdout[res.stdout.index("{"):])
+    assert "s simulated" not in res.stderr  # --quiet: no progress, however short its period
+    printed = json.loads(res.stdout)
     assert printed["status"] == "failed" and REASON.fullmatch(printed["reason"]), printed["reason"]
     assert printed["outcome"]["decided"] is False and "climbed" not in printed["outcome"]
     run_dir = next(tmp_path.iterdir())

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -18,6 +19,8 @@ from egress_supervisor import bag, launch
 
 EGRESS = [sys.executable, "-m", "egress_supervisor.cli"]
 LOCKSTEP_TOPICS = (topics.CLOCK, topics.BODY_STATES, topics.VEHICLE_LOADS, topics.VEHICLE_TELEMETRY, topics.STEP_DONE)
+PROGRESS = re.compile(r"egress run: (\d+\.\d\d) / 8\.00 s simulated \(\d+ %\), "
+                      r"real-time factor \d+\.\d\d, about .+ left")
 
 
 def only_run_dir(out: Path) -> Path:
@@ -28,9 +31,11 @@ def only_run_dir(out: Path) -> Path:
 
 @pytest.fixture(scope="module")
 def two_parallel_runs(tmp_path_factory, scenarios):
-    """Two multi-process runs of the drop test at the same time (each must get its own ROS domain)."""
+    """Two multi-process runs of the drop test at the same time (each must get its own ROS domain),
+    reporting progress every 0.2 s of wall time."""
     outs = [tmp_path_factory.mktemp(f"par{i}") for i in range(2)]
-    procs = [subprocess.Popen([*EGRESS, "run", str(scenarios / "drop_test.yaml"), "--out", str(o)],
+    procs = [subprocess.Popen([*EGRESS, "run", str(scenarios / "drop_test.yaml"), "--out", str(o),
+                               "--progress-every", "0.2"],
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for o in outs]
     results = [p.communicate(timeout=300) for p in procs]
     return [(p.returncode, out, err, only_run_dir(o)) for p, (out, err), o in zip(procs, results, outs)]
@@ -44,6 +49,22 @@ def test_multi_process_drop_test_succeeds_and_prints_outcome(two_parallel_runs):
         summary = json.loads((run_dir / "summary.json").read_text())
         assert abs(summary["outcome"]["load_sum_error"]) < 0.005
         assert (run_dir / "flow_node.log").exists() and (run_dir / "vehicle_node.log").exists()
+
+
+def test_progress_goes_to_stderr_in_periodic_lines_and_stdout_holds_only_the_summary(two_parallel_runs):
+    for _, out, err, run_dir in two_parallel_runs:
+        summary = json.loads((run_dir / "summary.json").read_text())
+        assert json.loads(out) == {k: summary[k] for k in ("status", "reason", "steps", "sim_time_s", "wall_time_s",
+                                                             "outcome")}
+        lines = [m for m in map(PROGRESS.fullmatch, err.splitlines()) if m]
+        # Lines while the clock runs, never closer than 0.2 s of wall time (a loaded machine delays the 20 ms
+        # polls, so fewer), simulated time growing.
+        assert 2 <= len(lines) <= summary["wall_time_s"] / 0.2 + 1
+        sim = [float(m[1]) for m in lines]
+        assert sim == sorted(sim) and sim[-1] <= summary["sim_time_s"] and "\r" not in err
+        last = [line for line in err.splitlines() if line.startswith("egress run: ")][-1]
+        assert re.fullmatch(rf"egress run: {summary['sim_time_s']:.2f} / 8\.00 s simulated \(\d+ %\), "
+                            r"real-time factor \d+\.\d\d", last)
 
 
 def test_parallel_runs_used_different_domains(two_parallel_runs):
@@ -162,15 +183,16 @@ def test_bad_scenario_is_refused_with_one_line_and_no_bag(tmp_path, scenario_var
     assert not out.exists()
 
 
-@pytest.mark.parametrize("assignment, expected", [
-    ("flow.window_steps=0", ["flow.window_steps", "0", "[1, 1000]"]),
-    ("window", ["--set 'window'", "NAME=VALUE"]),
-    ("propeller.rotation=[up, down]", ["propeller.rotation", "each one of left, right"]),
-    ("vehicle.wheel_colour=red", ["unknown parameter", "vehicle.wheel_colour"]),
+@pytest.mark.parametrize("args, expected", [
+    (["--set", "flow.window_steps=0"], ["flow.window_steps", "0", "[1, 1000]"]),
+    (["--set", "window"], ["--set 'window'", "NAME=VALUE"]),
+    (["--set", "propeller.rotation=[up, down]"], ["propeller.rotation", "each one of left, right"]),
+    (["--set", "vehicle.wheel_colour=red"], ["unknown parameter", "vehicle.wheel_colour"]),
+    (["--progress-every", "0"], ["--progress-every 0", "seconds > 0"]),
 ])
-def test_bad_override_is_refused_with_one_line_and_no_bag(tmp_path, scenarios, assignment, expected):
+def test_bad_override_is_refused_with_one_line_and_no_bag(tmp_path, scenarios, args, expected):
     out = tmp_path / "bags"
-    res = subprocess.run([*EGRESS, "run", str(scenarios / "drop_test.yaml"), "--set", assignment, "--out", str(out)],
+    res = subprocess.run([*EGRESS, "run", str(scenarios / "drop_test.yaml"), *args, "--out", str(out)],
                          capture_output=True, text=True, timeout=60)
     assert res.returncode == 2
     assert res.stderr.count("\n") == 1, res.stderr

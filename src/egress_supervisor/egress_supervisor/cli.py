@@ -1,7 +1,9 @@
 """The ``egress`` command.
 
-``egress run SCENARIO [--set NAME=VALUE ...] [--in-process] [--out DIR] [--duration S]``
+``egress run SCENARIO [--set NAME=VALUE ...] [--in-process] [--out DIR] [--duration S] [--quiet] [--progress-every S]``
     run a scenario (ROS 2 parameter file), with parameters overridden; separate processes by default.
+    Progress goes to stderr (one line rewritten in place on a terminal, else a line every
+    ``--progress-every`` seconds); stdout carries only the summary JSON.
 ``egress bag info BAG``
     topics, message counts and time span of a recorded bag.
 ``egress bag rerun BAG [--out FILE]``
@@ -19,23 +21,29 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 
 from egress_msgs_py.params import ParameterError, parse_assignment
 
 from . import bag, launch
+from .progress import Reporter
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
     try:
+        if not args.progress_every > 0.0:
+            raise ParameterError(f"--progress-every {args.progress_every:g} is not allowed: expected seconds > 0")
         overrides = dict(parse_assignment(a) for a in args.set)
         prep = launch.prepare(args.scenario, args.out, args.duration, overrides)
     except ParameterError as exc:
         print(f"egress run: {exc}", file=sys.stderr)
         return launch.EXIT_BAD_INPUT
-    print(f"egress run: {prep.run_id} ({'one process' if args.in_process else 'separate processes'}) -> {prep.bag_dir}")
+    print(f"egress run: {prep.run_id} ({'one process' if args.in_process else 'separate processes'}) -> {prep.bag_dir}",
+          file=sys.stderr)
+    reporter = None if args.quiet else Reporter(sys.stderr, args.progress_every, time.monotonic)
     try:
-        summary = launch.run(prep, in_process=args.in_process)
+        summary = launch.run(prep, in_process=args.in_process, progress=reporter)
     except ValueError as exc:  # a model refusing the parameters as a whole, before anything was recorded
         print(f"egress run: {exc}", file=sys.stderr)
         return launch.EXIT_BAD_INPUT
@@ -116,6 +124,9 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--duration", type=float, default=None, help="override run.duration_s (s)")
     run.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                      help="override a parameter of the scenario (repeatable), e.g. --set flow.window_steps=10")
+    run.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    run.add_argument("--progress-every", type=float, default=10.0, metavar="S",
+                     help="wall time between progress lines when stderr is not a terminal (default: 10 s)")
     run.set_defaults(func=_cmd_run)
     bag_p = sub.add_parser("bag", help="recorded bags")
     bag_sub = bag_p.add_subparsers(dest="bag_command", required=True)

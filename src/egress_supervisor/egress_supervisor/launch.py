@@ -21,7 +21,7 @@ import traceback
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterator, Mapping
+from typing import Any, Callable, Iterator, Mapping
 
 import yaml
 
@@ -30,6 +30,7 @@ from egress_msgs_py.params import SCHEMA, ParameterError, read_scenario
 from egress_msgs_py.ros_node import make_executor
 
 from . import outcome
+from .progress import Progress
 
 DOMAIN_IDS = range(1, 101)  # 0 is the ROS default; ids above 101 collide with ephemeral ports on Linux
 SHUTDOWN_GRACE_S = 5.0
@@ -157,8 +158,8 @@ def _ros_context() -> Iterator[tuple[Any, dict[str, str]]]:
             rclpy.shutdown(context=ctx)
 
 
-def run_in_process(prep: Prepared) -> dict[str, Any]:
-    """All nodes in one process and one executor (used by tests)."""
+def run_in_process(prep: Prepared, progress: Callable[[Progress], None] | None = None) -> dict[str, Any]:
+    """All nodes in one process and one executor (used by tests); ``progress`` as :func:`run`'s."""
     from egress_flow.node import FlowNode
     from egress_vehicle.node import VehicleNode
 
@@ -166,7 +167,7 @@ def run_in_process(prep: Prepared) -> dict[str, Any]:
 
     with _ros_context() as (ctx, _env):
         nodes = [FlowNode(overrides=prep.params, context=ctx), VehicleNode(overrides=prep.params, context=ctx)]
-        sup = SupervisorNode(prep.run_id, prep.bag_dir, overrides=prep.params, context=ctx)
+        sup = SupervisorNode(prep.run_id, prep.bag_dir, overrides=prep.params, context=ctx, progress=progress)
         write_params_file(prep.bag_dir / "params.yaml", prep.params)
         executor = make_executor(ctx)
         for n in (*nodes, sup):
@@ -223,15 +224,15 @@ class Children:
                 proc.wait()
 
 
-def run_processes(prep: Prepared) -> dict[str, Any]:
-    """flow_node and vehicle_node as separate processes; the supervisor in this one."""
+def run_processes(prep: Prepared, progress: Callable[[Progress], None] | None = None) -> dict[str, Any]:
+    """flow_node and vehicle_node as separate processes; the supervisor in this one (``progress`` as :func:`run`'s)."""
     from .node import SupervisorNode
 
     with _ros_context() as (ctx, env):
         holder: dict[str, Children] = {}
         try:
             sup = SupervisorNode(prep.run_id, prep.bag_dir, overrides=prep.params, context=ctx,
-                                 watch=lambda: holder["c"].dead() if "c" in holder else None)
+                                 watch=lambda: holder["c"].dead() if "c" in holder else None, progress=progress)
             write_params_file(prep.bag_dir / "params.yaml", prep.params)
             holder["c"] = Children(prep.bag_dir, env)
             executor = make_executor(ctx)
@@ -248,10 +249,14 @@ def run_processes(prep: Prepared) -> dict[str, Any]:
                 holder["c"].stop()
 
 
-def run(prep: Prepared, in_process: bool = False) -> dict[str, Any]:
-    """Run a prepared scenario; returns the summary (also written to ``bag_dir/summary.json``)."""
+def run(prep: Prepared, in_process: bool = False, progress: Callable[[Progress], None] | None = None) -> dict[str, Any]:
+    """Run a prepared scenario; returns the summary (also written to ``bag_dir/summary.json``).
+
+    ``progress`` is called with a :class:`~.progress.Progress` snapshot at every poll of the
+    supervisor's wall clock (every 20 ms) while the run lasts, and with the last one as it ends.
+    """
     prep.bag_dir.parent.mkdir(parents=True, exist_ok=True)
-    return run_in_process(prep) if in_process else run_processes(prep)
+    return run_in_process(prep, progress) if in_process else run_processes(prep, progress)
 
 
 def exit_code(summary: Mapping[str, Any]) -> int:

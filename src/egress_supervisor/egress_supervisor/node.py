@@ -24,6 +24,7 @@ from egress_msgs_py.ros_node import ContractNode, run_node
 
 from . import outcome
 from .lockstep import REQUIRED, Lockstep, ProtocolError
+from .progress import Progress
 from .recorder import Recorder
 
 _MSG_TYPES = {"rosgraph_msgs/msg/Clock": Clock, "sensor_msgs/msg/JointState": JointState,
@@ -39,10 +40,12 @@ class SupervisorNode(ContractNode):
         overrides: validated parameters (in-process and CLI runs); else from ``--ros-args``.
         watch: called every poll with no argument; returns a failure reason (e.g. a child
             process that exited) or None.
+        progress: called with a :class:`~.progress.Progress` snapshot every poll while the run lasts,
+            and with the last one (``final``) as it ends.
     """
 
     def __init__(self, run_id: str, bag_dir: Path, *, overrides: Mapping[str, Any] | None = None, context=None,
-                 watch: Callable[[], str | None] | None = None):
+                 watch: Callable[[], str | None] | None = None, progress: Callable[[Progress], None] | None = None):
         super().__init__(topics.SUPERVISOR_NODE, "supervisor", overrides=overrides, context=context)
         p = self.params
         self.run_id = run_id
@@ -52,6 +55,7 @@ class SupervisorNode(ContractNode):
         self.lockstep = Lockstep(n_steps=n_steps, dt_ns=self.dt_ns)
         self.evaluator = outcome.make(p)
         self.watch = watch
+        self.progress = progress
         self.phase = "configuring"
         self.ready_nodes: set[str] = set()
         self.summary: dict[str, Any] | None = None
@@ -99,13 +103,24 @@ class SupervisorNode(ContractNode):
                 self._publish_run_status("running")
                 self._publish_clock()
             elif now - self._t_start > self.params["run.ready_timeout_s"]:
-                missing = sorted(set(topics.STEPPED_NODES) - self.ready_nodes) or ["the supervisor's own topics"]
                 self.finish("failed", f"not ready within {self.params['run.ready_timeout_s']:g} s: "
-                                      f"{', '.join(missing)}")
+                                      f"{', '.join(self._not_ready())}")
         elif self.phase == "running":
             reason = self.lockstep.timeout_reason(now, self.params["run.step_timeout_s"])
             if reason:
                 self.finish("failed", reason)
+        if self.progress and not self.done:
+            self.progress(self._progress(now))
+
+    def _not_ready(self) -> list[str]:
+        """What the readiness barrier still waits for."""
+        return sorted(set(topics.STEPPED_NODES) - self.ready_nodes) or ["the supervisor's own topics"]
+
+    def _progress(self, now: float, final: bool = False) -> Progress:
+        duration = self.lockstep.n_steps * self.dt_ns * 1e-9
+        if self.phase == "configuring":
+            return Progress(0.0, duration, now - self._t_start, waiting_for=tuple(self._not_ready()), final=final)
+        return Progress(self._sim_ns() * 1e-9, duration, now - self._t_run, self.evaluator.phase(), final=final)
 
     def _publish_clock(self) -> None:
         self._clock_pub.publish(Clock(clock=codec.ns_to_stamp(self._sim_ns())))
@@ -167,6 +182,8 @@ class SupervisorNode(ContractNode):
         """End the run: terminal run status, bag closed, summary.json written."""
         if self.done:
             return
+        if self.progress:
+            self.progress(self._progress(time.monotonic(), final=True))
         self.phase = "finished"
         final = self._publish_run_status(status, reason)
         # The bag closes now, before the terminal status comes back on the subscription: record it here.

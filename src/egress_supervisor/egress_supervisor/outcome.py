@@ -37,6 +37,10 @@ class Outcome:
     def result(self) -> dict[str, Any]:
         return {}
 
+    def phase(self) -> str:
+        """What the vehicle is doing now, for the progress line of ``egress run``; "" when the evaluator cannot tell."""
+        return ""
+
 
 class DropTest(Outcome):
     """Drop test: decided when every body has been at rest for ``outcome.settle_time_s``.

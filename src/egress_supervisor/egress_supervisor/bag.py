@@ -4,10 +4,24 @@ from __future__ import annotations
 
 import hashlib
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
+from rclpy.serialization import deserialize_message
 from rosbags.rosbag2 import Reader
 from rosbags.typesys import Stores, get_typestore
+from sensor_msgs.msg import JointState
+
+from egress_msgs_py import codec, topics
+from egress_msgs_py.payloads import ArrayPayload, BodyStates, Channels, VehicleLoads
+
+#: How each JointState topic of the contract decodes into its payload.
+_PAYLOADS: dict[str, Callable[[JointState], ArrayPayload | Channels]] = {
+    topics.BODY_STATES: lambda m: codec.decode_arrays(m, BodyStates),
+    topics.VEHICLE_LOADS: lambda m: codec.decode_arrays(m, VehicleLoads),
+    topics.VEHICLE_TELEMETRY: lambda m: codec.decode_channels(m, "VehicleTelemetry"),
+    topics.STEP_DONE: lambda m: codec.decode_channels(m, "StepDone"),
+    topics.FLOW_TELEMETRY: lambda m: codec.decode_channels(m, "FlowTelemetry"),
+}
 
 
 class BagError(ValueError):
@@ -67,6 +81,15 @@ def messages(path: str | Path, topic: str) -> Iterator[tuple[int, Any]]:
     store = get_typestore(Stores.ROS2_JAZZY)
     for stamp, msgtype, raw in raw_messages(path, topic):
         yield stamp, store.deserialize_cdr(raw, msgtype)
+
+
+def payloads(path: str | Path, topic: str) -> list[Any]:
+    """The payloads (``BodyStates``, ``VehicleLoads`` or ``Channels``) of one JointState topic of the
+    contract, decoded as the nodes decode them, in bag order."""
+    if topic not in _PAYLOADS:
+        raise ValueError(f"topic '{topic}' carries no payload to decode; expected one of {', '.join(_PAYLOADS)}")
+    decode = _PAYLOADS[topic]
+    return [decode(deserialize_message(raw, JointState)) for _, _, raw in raw_messages(path, topic)]
 
 
 def topic_hashes(path: str | Path) -> dict[str, str]:

@@ -11,7 +11,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from egress_msgs_py import telemetry as tm
-from egress_msgs_py.frames import pitch_of
+from egress_msgs_py.frames import pitch_of, quat_to_matrix
 from egress_msgs_py.payloads import BodyStates, Channels
 
 
@@ -77,27 +77,68 @@ class DropTest(Outcome):
 
 
 class RampClimb(Outcome):
-    """Ramp climb (egress paper section 5): climbed, or how far up before sliding back.
+    """Ramp climb (egress paper section 5): climbed, or how far up before sliding back, and when each
+    phase of the egress began.
 
     ``climbed`` is decided when every wheel centre has passed the inflection point with the hull
-    still moving forward; the climb has failed once the front axle is on the ramp and the hull
-    slides back faster than ``outcome.slide_back_speed_mps``. ``max_extent_m`` is the furthest
-    distance of the front axle past the ramp foot measured along the ramp surface.
+    still moving forward; the climb has failed once a tyre has borne on the ramp, the front axle is
+    past the ramp foot and the hull slides back faster than ``outcome.slide_back_speed_mps``.
+    ``max_extent_m`` is the furthest distance of the front axle past the ramp foot measured along the
+    ramp surface. Speeds are the hull CG's forward (world x) velocity.
+
+    The phases, each reported as the first time it is reached (None if never):
+
+    * ``wheel_contact_at_s``: a tyre first bears on the ramp plate (tyre normal force > 0 with the
+      plate overlapping the wheel; the ground before the foot does not count);
+    * ``propellers_off_at_s``: from then on, the first step with every propeller off; None when the
+      propellers never ran (a dry run);
+    * ``all_wheels_on_ramp_at_s``: by then every tyre has borne on the plate (the last wheel's first
+      plate contact, so a wheel hopping off again later does not undo it);
+    * ``front_wheels_past_inflection_at_s``: the front wheel centres (the wheels at the largest
+      ``vehicle.wheel_x_m``) past the inflection point;
+    * ``paper_criterion_at_s``: the paper's criterion (Fig. 12): front wheels past the inflection point
+      with a forward speed of at least ``outcome.significant_speed_mps``;
+    * ``all_wheels_past_inflection_at_s``: the stricter criterion, the ``climbed`` decision;
+    * ``out_of_water_at_s``: after the vehicle was in the water, the first step with every wheel's
+      circle above the free surface outside the hull (centre z - R_w >= the wheel's
+      ``wheel_free_surface_z``: submerged fraction zero) and the hull profile's lowest point above the
+      free surface at its x (interpolated between the wheel stations, held beyond them); None for a
+      run never in the water (NaN free surface: no water).
+
+    :meth:`phase` names the latest of them: "swimming" (in the water) or "approaching" before the
+    first contact, then "wheels bearing", "climbing", "past inflection", "out of the water", and once
+    decided "climbed" or "sliding back".
     """
 
     def __init__(self, params: Mapping[str, Any]):
         super().__init__(params)
+        from egress_flow.hull_geometry import HullShape
         from egress_vehicle.substrate import Substrate
 
         self.ramp = r = Substrate.from_params(params)
         self.slope_length = r.height / np.sin(r.angle_rad) if r.angle_rad else 0.0
         self._cos = np.cos(r.angle_rad)
         self.slide_back = params["outcome.slide_back_speed_mps"]
+        self.significant = params["outcome.significant_speed_mps"]
+        self.radius = params["vehicle.wheel_radius_m"]
+        wheel_x = np.asarray(params["vehicle.wheel_x_m"], dtype=float)
+        self.front = wheel_x == wheel_x.max()
+        profile = HullShape.from_params(params).polygon()
+        self.hull_profile = np.column_stack([profile[:, 0], np.zeros(len(profile)), profile[:, 1]])
         self.climbed: bool | None = None
         self.t_s = 0.0
         self.max_extent = -np.inf
+        self.max_extent_at: float | None = None
+        self.speed_at_max_extent: float | None = None
         self.min_speed = np.inf
         self.peak_slip = 0.0
+        self.first_on_ramp = np.full(wheel_x.size, np.nan)
+        self.at: dict[str, float | None] = dict.fromkeys(
+            ("wheel_contact", "propellers_off", "all_wheels_on_ramp", "front_wheels_past_inflection",
+             "paper_criterion", "all_wheels_past_inflection", "out_of_water"))
+        self.props_ran = False
+        self.was_in_water = False
+        self._phase = "approaching"
 
     def extent(self, x: float) -> float:
         """Distance past the foot along the ramp surface of a point at world x."""
@@ -108,20 +149,77 @@ class RampClimb(Outcome):
             return (x - r.foot_x) / self._cos
         return self.slope_length + (x - r.inflection_x)
 
+    def phase(self) -> str:
+        """The phase the climb is in (the class docstring lists them)."""
+        return self._phase
+
+    def _reach(self, name: str, t_s: float, phase: str | None = None) -> None:
+        if self.at[name] is None:
+            self.at[name] = t_s
+            if phase:
+                self._phase = phase
+
+    def in_water(self, states: BodyStates) -> bool | None:
+        """Whether a wheel's circle or the hull profile reaches below the free surface outside the hull;
+        None without water (no finite ``wheel_free_surface_z``)."""
+        surface = np.asarray(states.wheel_free_surface_z, dtype=float)
+        wet = np.isfinite(surface)
+        if surface.size != self.first_on_ramp.size or not wet.any():
+            return None
+        wheels = states.wheel_position[wet]
+        if np.any(wheels[:, 2] - self.radius < surface[wet]):
+            return True
+        hull = states.hull_position + self.hull_profile @ quat_to_matrix(states.hull_quaternion).T
+        low = hull[np.argmin(hull[:, 2])]
+        order = np.argsort(wheels[:, 0])
+        return bool(low[2] < np.interp(low[0], wheels[order, 0], surface[wet][order]))
+
     def update(self, t_s: float, states: BodyStates, tel: Channels, done: Channels) -> bool:
         self.t_s = t_s
         wheel_x = states.wheel_position[:, 0]
         front_x = float(wheel_x.max())
         speed = float(states.hull_velocity[0])
-        self.max_extent = max(self.max_extent, self.extent(front_x))
+        extent = self.extent(front_x)
+        if extent > self.max_extent:
+            self.max_extent, self.max_extent_at, self.speed_at_max_extent = extent, t_s, speed
         self.min_speed = min(self.min_speed, speed)
         if tm.SLIP in tel.values and tel.values[tm.SLIP].size:
             self.peak_slip = max(self.peak_slip, float(np.abs(tel.values[tm.SLIP]).max()))
+        self._phases(t_s, states, tel, speed)
         if (wheel_x > self.ramp.inflection_x).all() and speed > 0.0:
             self.climbed = True
-        elif front_x > self.ramp.foot_x and speed < -self.slide_back:
+            self._reach("all_wheels_past_inflection", t_s)
+        elif self.at["wheel_contact"] is not None and front_x > self.ramp.foot_x and speed < -self.slide_back:
             self.climbed = False
+        if self.climbed is not None:
+            self._phase = "climbed" if self.climbed else "sliding back"
         return self.climbed is not None
+
+    def _phases(self, t_s: float, states: BodyStates, tel: Channels, speed: float) -> None:
+        """Record the phases reached at this step (the class docstring defines them)."""
+        wet = self.in_water(states)
+        if wet:
+            self.was_in_water = True
+        elif wet is False and self.was_in_water:
+            self._reach("out_of_water", t_s, "out of the water")
+        bearing = np.flatnonzero(np.isnan(self.first_on_ramp) & (tel.values[tm.NORMAL_FORCE] > 0.0))
+        if bearing.size:   # wheels not yet on the plate that bear on something: on the plate?
+            on_plate = bearing[self.ramp.plate_overlap(states.wheel_position[bearing], self.radius) > 0.0]
+            if on_plate.size:
+                self.first_on_ramp[on_plate] = t_s
+                self._reach("wheel_contact", t_s, "wheels bearing")
+                if not np.isnan(self.first_on_ramp).any():
+                    self._reach("all_wheels_on_ramp", t_s, "climbing")
+        if self.at["wheel_contact"] is None:
+            self._phase = "swimming" if wet else "approaching"
+        props_on = np.asarray(tel.values.get(tm.PROP_ON, ()), dtype=float) > 0.0
+        self.props_ran = self.props_ran or bool(props_on.any())
+        if self.props_ran and self.at["wheel_contact"] is not None and not props_on.any():
+            self._reach("propellers_off", t_s)
+        if (states.wheel_position[self.front, 0] > self.ramp.inflection_x).all():
+            self._reach("front_wheels_past_inflection", t_s, "past inflection")
+            if speed >= self.significant:
+                self._reach("paper_criterion", t_s)
 
     def result(self) -> dict[str, Any]:
         return {
@@ -133,6 +231,11 @@ class RampClimb(Outcome):
             "peak_wheel_slip": self.peak_slip,
             "ramp_angle_deg": float(np.degrees(self.ramp.angle_rad)),
             "slope_length_m": float(self.slope_length),
+            "phase": self._phase,
+            **{f"{name}_at_s": None if t is None else round(t, 9) for name, t in self.at.items()},
+            "max_extent_at_s": None if self.max_extent_at is None else round(self.max_extent_at, 9),
+            "speed_at_max_extent_mps": self.speed_at_max_extent,
+            "was_in_water": self.was_in_water,
         }
 
 

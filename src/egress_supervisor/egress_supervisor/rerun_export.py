@@ -14,21 +14,14 @@ from pathlib import Path
 
 import numpy as np
 import rerun as rr
-from rclpy.serialization import deserialize_message
-from sensor_msgs.msg import JointState
 
-from egress_msgs_py import codec, topics
+from egress_msgs_py import topics
 from egress_msgs_py.frames import pitch_of
 from egress_msgs_py.params import read_scenario
-from egress_msgs_py.payloads import BodyStates
 
 from . import bag
 
 HULL_HALF_SIZE = (3.9, 1.5, 1.05)  # drawing only: about the Table 1 hull (docs/hydrostatics.md)
-
-
-def _joint_states(bag_dir: Path, topic: str) -> list[JointState]:
-    return [deserialize_message(raw, JointState) for _, _, raw in bag.raw_messages(bag_dir, topic)]
 
 
 def _run_params(bag_dir: Path) -> dict:
@@ -45,10 +38,10 @@ def export(bag_dir: str | Path, out: str | Path | None = None) -> Path:
     """
     bag_dir = Path(bag_dir)
     out = Path(out) if out else bag_dir / "run.rrd"
-    states = [codec.decode_arrays(m, BodyStates) for m in _joint_states(bag_dir, topics.BODY_STATES)]
+    states = bag.payloads(bag_dir, topics.BODY_STATES)
     if not states:
         raise bag.BagError(f"'{bag_dir}' holds no {topics.BODY_STATES} messages to show")
-    telemetry = [codec.decode_channels(m, "VehicleTelemetry") for m in _joint_states(bag_dir, topics.VEHICLE_TELEMETRY)]
+    telemetry = bag.payloads(bag_dir, topics.VEHICLE_TELEMETRY)
     params = _run_params(bag_dir)
     t = np.array([s.stamp_ns for s in states]) * 1e-9
     times = [rr.TimeColumn("sim_time", duration=t)]

@@ -151,6 +151,15 @@ class Substrate:
         dist, nx, nz = z - self.foot_z, np.zeros_like(x), np.ones_like(x)
         return _clamped_to_end(x, z, dist, nx, nz, x > self.foot_x, self.foot_x, self.foot_z)
 
+    def plate_overlap(self, centres: np.ndarray, radius: float) -> np.ndarray:
+        """Overlap of round wheels of ``radius`` at ``centres`` (n, 3) with the ramp plate alone, m.
+
+        The ground before the foot is left out: positive where a wheel presses on the slope or the
+        top, whatever the ground does (the face that :meth:`contact` blends in at the foot).
+        """
+        c = np.atleast_2d(np.asarray(centres, dtype=float))
+        return radius - self._ramp_face(c[:, 0], c[:, 2])[0]
+
     def contact(self, centres: np.ndarray, radius: float) -> Contact:
         """Contact geometry of round wheels of ``radius`` with centres ``centres`` (n, 3), world.
 

@@ -128,3 +128,19 @@ def test_forces_are_equal_and_opposite_on_wheel_and_hull():
     dz_wheel = b.wheel_positions()[0, 2] - z_wheel0
     assert dz_wheel < -0.05  # the cylinder pushed the wheel down to the rebound stop ...
     assert b.x[2] == pytest.approx(-0.1 * dz_wheel, rel=1e-6)  # ... and the hull up, by the mass ratio
+
+
+def test_one_parameter_set_for_every_wheel():
+    """Errata V17: the paper's assumption 7 has a front and a rear parameter set; one set serves all eight
+    wheels (Table 1 gives one stroke pair, and the symmetric axles carry m/8 each). The schema's
+    suspension rows are scalars and the two coefficient vectors of the printed sizes (7 and 4), none per
+    wheel or per axle, and a front and a rear wheel with the same travel get the same loads."""
+    rows = [p for p in SCHEMA if p.name.startswith("suspension.")]
+    sizes = {p.name: len(p.default) for p in rows if p.kind == "double_array"}
+    assert sizes == {"suspension.c_fcyl": 7, "suspension.c_betacyl": 4}
+    assert all(p.kind == "double" for p in rows if p.name not in sizes)
+    travel = np.array([[0.01, 0.31], [0.01, 0.31]])       # wheel 0 front, wheel 7 rear: on the jounce stop
+    rate = np.array([[0.2, 0.4], [0.2, 0.4]])
+    out = sp.Suspension(P).loads(travel, rate)
+    for a in (out.force, out.stiffness, out.damping):
+        np.testing.assert_array_equal(a[0], a[1])

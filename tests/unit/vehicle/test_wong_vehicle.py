@@ -113,3 +113,38 @@ def test_bad_input_is_one_clear_error(flat_params, level):
         veh.step(states, 0.002)
     with pytest.raises(ValueError, match="inflation pressure"):
         WongVehicle(flat_params(vehicle__hull_mass_kg=200.0))
+
+
+def test_tyre_damping_is_c_n_times_the_overlap_rate(flat_params, level):
+    """Errata V15: the normal force sent is max(F_N + c_N dd/dt, 0) with c_N = 2 ζ_N sqrt(m_w dF_N/dd),
+    ζ_N = 0.05 (about 1.1 kN s/m at the equilibrium rate); the tractive force uses the elastic F_N."""
+    p = flat_params()
+    loads0, tel0 = WongVehicle(p).step(level(p, 1.5), 0.002)
+    c_n = 2 * 0.05 * np.sqrt(234.0 * loads0.wheel_contact_stiffness)
+    np.testing.assert_allclose(loads0.wheel_contact_damping, c_n, rtol=1e-12)
+    assert 1.0e3 < c_n[0] < 1.3e3
+    sinking = level(p, 1.5)
+    sinking.wheel_velocity[:, 2] = -0.2                      # overlap growing at 0.2 m/s
+    _, tel = WongVehicle(p).step(sinking, 0.002)
+    np.testing.assert_allclose(tel[tm.NORMAL_FORCE] - tel0[tm.NORMAL_FORCE], 0.2 * c_n, rtol=1e-9)
+    np.testing.assert_array_equal(tel[tm.TRACTIVE_FORCE], tel0[tm.TRACTIVE_FORCE])
+    lifting = level(p, 1.5)
+    lifting.wheel_velocity[:, 2] = 1.2 * tel0[tm.NORMAL_FORCE] / c_n     # leaving faster than the tyre recovers
+    loads, tel = WongVehicle(p).step(lifting, 0.002)
+    np.testing.assert_array_equal(tel[tm.NORMAL_FORCE], 0.0)
+    np.testing.assert_array_equal(loads.wheel_contact_damping, 0.0)
+
+
+@pytest.mark.parametrize("speed, omega_r", [(0.0, 0.0), (0.1, 0.1), (2.0, 2.5), (-1.0, -1.2)])
+def test_rolling_resistance_opposes_rolling_and_fades_through_standstill(flat_params, level, speed, omega_r):
+    """Errata V16: F_R of section 3.5 (a magnitude) acts along -t times sat(R_w ω / v_0), clipped to
+    [-1, 1] with the slip's speed floor v_0 = 0.5 m/s and ω the end-of-step spin: full against rolling
+    in either direction, zero for a wheel at rest, linear in between (no sign switch at standstill)."""
+    p = flat_params(powertrain__torque_scale=0.0)
+    veh = WongVehicle(p)
+    veh.omega[:] = omega_r / R
+    _, tel = veh.step(level(p, speed), 0.002)
+    f_r = veh.tire.state(np.full(8, 0.2 * 0.33575), np.ones(8, dtype=bool)).rolling_resistance
+    sat = np.clip(R * tel[tm.SPIN_RATE] / 0.5, -1.0, 1.0)
+    np.testing.assert_allclose(tel[tm.ROLLING_RESISTANCE], f_r * sat, rtol=1e-9, atol=1e-9)
+    assert 1.0e3 < f_r[0] < 1.3e3                            # 1.17 kN at δ_eq (docs/vehicle.md)

@@ -49,6 +49,12 @@ PARAMS: list[Param] = [
     Param("outcome.slide_back_speed_mps", "double", 0.1, "m/s",
           "ramp climb: the climb has failed once the hull slides back down the ramp faster than this",
           "above the speed noise of wheel hop, well below any climbing speed", (S,), min=1e-4, max=10.0),
+    Param("outcome.significant_speed_mps", "double", 0.44704, "m/s",
+          "ramp climb: the forward hull speed that counts as 'significant' in the egress paper's criterion "
+          "(section 5, Fig. 12: front wheels past the inflection point with significant forward velocity)",
+          "the paper gives no number: 1 mph, a fifth of its 5 mph initial speed, is clearly moving (4.5 times "
+          "outcome.slide_back_speed_mps, above the speed noise of wheel hop), where its failed climbs "
+          "(Figs. 13-14) stand at zero speed", (S,), min=0.0, max=10.0),
     Param("outcome.average_s", "double", 4.0, "s", "swim: the mean speed, draft, trim and thrust are over the last "
           "this many seconds", "several periods of the on/off propeller control and of the hull's heave", (S,),
           min=0.0, max=3600.0),

@@ -1,6 +1,7 @@
 # Egress paper section 5, baseline: the Table 1 vehicle drives up a dry 25 deg ramp (water off, rigid
-# bodies only). Expected from the physics: climbed (at the target slip the tyres give F_T/F_N = 0.54 >
-# tan 25 deg = 0.47, and the full tractive-effort curve stays above m g sin 25 deg up to 3 m/s).
+# bodies only). Expected from the physics: climbed (the tyres give F_T/F_N up to 0.545 > tan 25 deg =
+# 0.47, and the full tractive-effort curve stays above m g sin 25 deg up to 3 m/s; the climb runs
+# torque-limited at slip 0.01-0.05, docs/vehicle.md).
 # Everything not set here is the schema default (docs/parameters.md): the Table 1 vehicle with the
 # core wheel layout (axles at x = +-2.4, +-0.8 m), 5 mph initial speed (Table 1), 150 mm initial stroke,
 # the 25 deg ramp foot at the world origin rising 3 m (slope 7.10 m long), hard ground before the foot,

@@ -1,6 +1,9 @@
 # Egress paper section 5: the baseline vehicle on a dry 35 deg ramp (water off, rigid bodies only).
-# Expected from the physics: not climbed (tan 35 deg = 0.70 exceeds the tyres' peak F_T/F_N = 0.545,
-# Table 1 μ_p = 0.6, μ_s = 0.4: the vehicle stops on the slope and slides back).
+# Outcome: not climbed. A steady 35 deg climb would need F_T/F_N = tan 35 deg = 0.70, more than the tyres'
+# peak 0.545 (Table 1 μ_p = 0.6, μ_s = 0.4), but this run ends earlier: when the rear axles meet the slope
+# the vehicle hops off the ramp (pitch 50 deg bow up, all wheels off for 0.25 s), lands, stops 9 cm short
+# of the inflection point and slides back; with μ_p = 1.0 it fails the same way (docs/vehicle.md, "Why
+# each dry outcome happens").
 # Everything not set here is the schema default (docs/parameters.md): the Table 1 vehicle with the
 # core wheel layout (axles at x = +-2.4, +-0.8 m), 5 mph initial speed (Table 1), 150 mm initial stroke,
 # the ramp foot at the world origin, hard ground before the foot, flow.enabled false (no water).

@@ -10,7 +10,7 @@
 # * 1.0 m up: on the top the tyres stand 1 m above the water, so a climbed vehicle is out of the water
 #   with its wheels and hull (the egress is "out of the water"), and the last stretch of the slope, where
 #   the rear axle climbs with the front axle already on the top, is dry.
-# * 3.5 m down: deeper than the swimming vehicle reaches (tyre bottoms 2.06 m deep at the free-floating
+# * 3.5 m down: deeper than the swimming vehicle reaches (tyre bottoms 2.03-2.09 m deep at the free-floating
 #   equilibrium, wheels at full rebound), so the tyres meet the slope, not the plate's lower edge, and
 #   the vehicle is still afloat when they first bear; 1.5 m of water stays under the foot.
 # Propellers: the section 4.5 control (egress paper, errata V13): afloat they hold the 5 mph water

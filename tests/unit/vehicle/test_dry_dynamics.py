@@ -188,8 +188,9 @@ def test_dry_ramp_25deg_is_climbed_without_pitching_over():
 
 
 def test_dry_ramp_35deg_is_not_climbed():
-    """The same 7.10 m ramp plate as at 25° raised to 35° (rise 4.07 m): tan 35° = 0.70 exceeds the peak
-    F_T/F_N of 0.545, the vehicle stops short of the inflection point and slides back."""
+    """The same 7.10 m ramp plate as at 25° raised to 35° (rise 4.07 m): the vehicle hops off the ramp
+    where its rear axles meet the slope, lands short of the inflection point, stops and slides back
+    (docs/vehicle.md; a steady climb would need F_T/F_N = tan 35° = 0.70, above the tyres' 0.545)."""
     out = _ramp(35.0, 1.0, 3.0, height=7.0986 * np.sin(np.radians(35.0)))
     assert out["climbed_s"] is None
     assert out["max_extent_m"] < out["slope_length_m"]

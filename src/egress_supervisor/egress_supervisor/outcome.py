@@ -122,6 +122,7 @@ class RampClimb(Outcome):
         self.significant = params["outcome.significant_speed_mps"]
         self.radius = params["vehicle.wheel_radius_m"]
         wheel_x = np.asarray(params["vehicle.wheel_x_m"], dtype=float)
+        self.n = wheel_x.size
         self.front = wheel_x == wheel_x.max()
         profile = HullShape.from_params(params).polygon()
         self.hull_profile = np.column_stack([profile[:, 0], np.zeros(len(profile)), profile[:, 1]])
@@ -132,7 +133,7 @@ class RampClimb(Outcome):
         self.speed_at_max_extent: float | None = None
         self.min_speed = np.inf
         self.peak_slip = 0.0
-        self.first_on_ramp = np.full(wheel_x.size, np.nan)
+        self.first_on_ramp = np.full(self.n, np.nan)
         self.at: dict[str, float | None] = dict.fromkeys(
             ("wheel_contact", "propellers_off", "all_wheels_on_ramp", "front_wheels_past_inflection",
              "paper_criterion", "all_wheels_past_inflection", "out_of_water"))
@@ -164,7 +165,7 @@ class RampClimb(Outcome):
         None without water (no finite ``wheel_free_surface_z``)."""
         surface = np.asarray(states.wheel_free_surface_z, dtype=float)
         wet = np.isfinite(surface)
-        if surface.size != self.first_on_ramp.size or not wet.any():
+        if surface.size != self.n or not wet.any():
             return None
         wheels = states.wheel_position[wet]
         if np.any(wheels[:, 2] - self.radius < surface[wet]):
@@ -212,7 +213,7 @@ class RampClimb(Outcome):
                     self._reach("all_wheels_on_ramp", t_s, "climbing")
         if self.at["wheel_contact"] is None:
             self._phase = "swimming" if wet else "approaching"
-        props_on = np.asarray(tel.values.get(tm.PROP_ON, ()), dtype=float) > 0.0
+        props_on = np.asarray(tel.values.get(tm.PROP_ON, ()), dtype=float) > 0.0   # none: a model without propellers
         self.props_ran = self.props_ran or bool(props_on.any())
         if self.props_ran and self.at["wheel_contact"] is not None and not props_on.any():
             self._reach("propellers_off", t_s)

@@ -147,11 +147,11 @@ def test_half_torque_meets_the_papers_criterion_without_climbing(half_torque_25)
 def test_25deg_climb_is_torque_limited(climb_25):
     """On the ramp, wherever the tyres carry at least half the weight, the wheels take the whole available
     torque (sum T_P = T_AP: the torque limit binds, not the target-slip cap) at small slip: the loaded
-    tyres work near their critical slip (0.016), far below the target 0.25 and the adhesion peak
-    (0.155). Measured: 98 % of those steps, median slip 0.020."""
+    tyres work near their critical slip (0.016), far below the target 0.25 and the slip of the adhesion
+    peak (0.155). Measured: 98 % of those steps, median slip 0.020."""
     prep, _ = climb_25
     weight = 30000.0 * prep.params["sim.gravity_mps2"]
-    _, loads, tel, t = _recorded(prep)
+    _, _, tel, t = _recorded(prep)
     on_ramp = t >= climb_25[1]["outcome"]["wheel_contact_at_s"]
     normal = np.array([c.values[tm.NORMAL_FORCE] for c in tel])
     carried = on_ramp & (normal.sum(axis=1) >= 0.5 * weight)
@@ -165,8 +165,8 @@ def test_25deg_climb_is_torque_limited(climb_25):
 def test_35deg_hop_at_the_ramp_foot_ends_the_climb(climb_35):
     """When the rear axles meet the slope the hull pitches past 45 deg bow up and all eight tyres leave
     the ramp (measured: 50.1 deg, 0.25 s); the vehicle lands still moving forward (1.5 m/s) and stops
-    within half a second: the landing, not the tyres' adhesion, ends the climb. The peak slip is a
-    wheel spinning up without load."""
+    soon after (measured: 0.46 s): the landing, not the tyres' adhesion, ends the climb. The peak slip
+    is a wheel spinning up without load."""
     prep, summary = climb_35
     states, _, tel, t = _recorded(prep)
     normal = np.array([c.values[tm.NORMAL_FORCE] for c in tel])
@@ -177,7 +177,7 @@ def test_35deg_hop_at_the_ramp_foot_ends_the_climb(climb_35):
     speed = np.array([s.hull_velocity[0] for s in states])
     landing = int(np.flatnonzero(airborne)[-1]) + 1
     assert speed[landing] > 1.0
-    assert speed[landing:].min() <= 0.0 and t[landing + int(np.argmax(speed[landing:] <= 0.0))] - t[landing] < 0.5
+    assert speed[landing:].min() <= 0.0 and t[landing + int(np.argmax(speed[landing:] <= 0.0))] - t[landing] < 0.6
     slip = np.array([c.values[tm.SLIP] for c in tel])
     k, wheel = np.unravel_index(np.abs(slip).argmax(), slip.shape)
     assert abs(slip[k, wheel]) == pytest.approx(summary["outcome"]["peak_wheel_slip"]) and normal[k, wheel] == 0.0

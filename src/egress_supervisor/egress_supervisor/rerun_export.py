@@ -57,7 +57,7 @@ def export(bag_dir: str | Path, out: str | Path | None = None) -> Path:
     states = body_states(bag_dir)
     if not states:
         raise bag.BagError(f"'{bag_dir}' holds no {topics.BODY_STATES} messages to show")
-    t_tel, telemetry = channels(bag_dir, topics.VEHICLE_TELEMETRY, "VehicleTelemetry")
+    t_tel, telemetry = channels(bag_dir, topics.VEHICLE_TELEMETRY)
     params = run_params(bag_dir) if (bag_dir / "params.yaml").exists() else {}
     t = np.array([s.stamp_ns for s in states]) * 1e-9
     times = [rr.TimeColumn("sim_time", duration=t)]

@@ -13,29 +13,22 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from rclpy.serialization import deserialize_message
-from sensor_msgs.msg import JointState
 
-from egress_msgs_py import codec, telemetry, topics
+from egress_msgs_py import telemetry, topics
 from egress_msgs_py.params import SCHEMA, ParameterError, read_scenario
 from egress_msgs_py.payloads import BodyStates
 
-from .bag import BagError, raw_messages
-
-
-def joint_states(run_dir: Path, topic: str) -> list[JointState]:
-    """The messages of one contract topic of the bag, in bag order."""
-    return [deserialize_message(raw, JointState) for _, _, raw in raw_messages(run_dir, topic)]
+from .bag import BagError, payloads
 
 
 def body_states(run_dir: Path) -> list[BodyStates]:
     """The body states of every step."""
-    return [codec.decode_arrays(m, BodyStates) for m in joint_states(run_dir, topics.BODY_STATES)]
+    return payloads(run_dir, topics.BODY_STATES)
 
 
-def channels(run_dir: Path, topic: str, kind: str) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+def channels(run_dir: Path, topic: str) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Times (s) and every channel of a channels topic stacked over its messages: (messages, values per message)."""
-    msgs = [codec.decode_channels(m, kind) for m in joint_states(run_dir, topic)]
+    msgs = payloads(run_dir, topic)
     t = np.array([c.stamp_ns for c in msgs]) * 1e-9
     names = msgs[0].values if msgs else {}
     return t, {name: np.array([c.values[name] for c in msgs]) for name in names}
@@ -85,8 +78,7 @@ FLOW_CHANNELS = (telemetry.FREE_SURFACE_X, telemetry.FREE_SURFACE_Z, telemetry.F
 def flow_frames(run_dir: Path) -> list[FlowFrame]:
     """Every flow-telemetry message of the bag (none for a dry run)."""
     frames = []
-    for msg in joint_states(run_dir, topics.FLOW_TELEMETRY):
-        c = codec.decode_channels(msg, "FlowTelemetry")
+    for c in payloads(run_dir, topics.FLOW_TELEMETRY):
         v = c.values
         missing = [n for n in FLOW_CHANNELS if n not in v]
         if missing:
@@ -154,8 +146,8 @@ def read_run(run_dir: str | Path) -> RunData:
         raise BagError(f"'{f}' holds no run summary (an object with 'status'), as 'egress run' writes")
     try:
         states = body_states(run_dir)
-        t_vehicle, vehicle = channels(run_dir, topics.VEHICLE_TELEMETRY, "VehicleTelemetry")
-        t_step, step = channels(run_dir, topics.STEP_DONE, "StepDone")
+        t_vehicle, vehicle = channels(run_dir, topics.VEHICLE_TELEMETRY)
+        t_step, step = channels(run_dir, topics.STEP_DONE)
         flow = flow_frames(run_dir)
     except codec.DecodeError as exc:
         raise BagError(f"'{run_dir}' holds a message that cannot be decoded: {exc}") from None

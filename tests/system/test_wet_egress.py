@@ -1,0 +1,53 @@
+"""The baseline egress with the water on, as a user runs it: `egress run` in separate processes, recorded,
+to its decision, then `egress report` on the run directory."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from egress_msgs_py import telemetry, topics
+from egress_supervisor import bag
+
+EGRESS = [sys.executable, "-m", "egress_supervisor.cli"]
+
+
+@pytest.fixture(scope="module")
+def egress_25deg(tmp_path_factory, scenarios) -> tuple[dict, Path]:
+    out = tmp_path_factory.mktemp("egress25")
+    proc = subprocess.run([*EGRESS, "run", str(scenarios / "egress_25deg.yaml"), "--out", str(out), "--quiet"],
+                          capture_output=True, text=True, timeout=1500)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    (run_dir,) = [d for d in out.iterdir() if d.is_dir()]
+    return json.loads((run_dir / "summary.json").read_text()), run_dir
+
+
+def test_the_wet_25deg_egress_runs_to_a_decision(egress_25deg):
+    """The hull-flow coupling stays stable through the approach afloat, the wheels bearing with the hull
+    one to three cells above the plate and the hull rising out of the water: the run ends on a decided
+    outcome, never on a blow-up, and its phases come in the order of an egress."""
+    summary, run_dir = egress_25deg
+    assert summary["status"] == "succeeded", summary["reason"]
+    o = summary["outcome"]
+    assert o["decided"] and o["was_in_water"]
+    # measured 7.05 s: 12 m of water at about 1.7 m/s from the 5 mph start
+    assert 6.0 < o["wheel_contact_at_s"] < 8.5
+    assert o["wheel_contact_at_s"] < o["all_wheels_on_ramp_at_s"] < o["front_wheels_past_inflection_at_s"]
+    assert o["max_extent_m"] > 0.8 * o["slope_length_m"]
+    steps = bag.payloads(run_dir, topics.STEP_DONE)
+    added = [s.values[telemetry.HULL_ADDED_MASS][1] for s in steps]
+    # afloat the heave added mass is about 2.4 times the 28 t hull; it falls as the hull leaves the water
+    assert 55e3 < added[100] < 95e3 and min(added[-500:]) < 0.7 * added[100]
+
+
+def test_report_draws_the_wet_egress(egress_25deg, tmp_path):
+    _, run_dir = egress_25deg
+    proc = subprocess.run([*EGRESS, "report", str(run_dir), "--out", str(tmp_path)], capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    for name in ("flow_speed.png", "free_surface.png", "time_histories.png", "report.md"):
+        assert (tmp_path / name).stat().st_size > 1000, name

@@ -462,6 +462,15 @@ class Tire:
         """T_T(ω) = (R_w - δ) F_T(i(ω, u))."""
         return self.traction(u, st).torque(omega)
 
+    def max_slip_damping(self) -> float:
+        """The largest dF_T/du of one tyre, k_t l_t(δ_max)² / (2 v_0), N s/m.
+
+        The traction curve is steepest on its linear branch, dF_T/di = 0.5 k_t l_t², the slip changes by
+        at most 1/v_0 per unit of u, and l_t is longest at δ_max.
+        """
+        length = float(contact_length(self.max_deflection, self.radius, self.c_lt))
+        return self.k_t * length**2 / (2.0 * self.speed_floor)
+
     def torque_bound(self, st: TireState) -> Array:
         """An upper bound on |T_T| (brackets the implicit spin solve)."""
         return self.radius * max(self.mu_p, self.mu_s, self.mu_l) * st.normal_force

@@ -31,6 +31,7 @@ the wheel agree.
 
 from __future__ import annotations
 
+import math
 from typing import Any, Mapping
 
 import numpy as np
@@ -71,12 +72,37 @@ class WongVehicle:
         self.powertrain = Powertrain(p, self.n, self.tire.delta_eq)
         self.tire_zeta = p["tire.damping_ratio"]
         self.slip_from_wheels = p["tire.slip_speed_source"] == "wheel"
+        if self.slip_from_wheels:
+            self._check_wheel_slip_step(p["sim.dt_s"])
         self.buoyancy = p["flow.water.density"] * self.gravity * p["vehicle.missing_volume_m3"]
         self.control = dict(water_target=p["control.water_speed_mps"],
                             substrate_target=p["control.substrate_speed_mps"],
                             submergence_min=p["control.prop_submergence_min"], rpm=p["propeller.speed_rpm"])
         self._initial_speed = p["init.speed_mps"]
         self.omega = self.initial_spin_rates()
+
+    def _check_wheel_slip_step(self, dt: float) -> None:
+        """Refuse a coupling step at which the tyre's slip damping on the wheel's own speed is unstable.
+
+        With ``tire.slip_speed_source: wheel`` the tractive force depends on the velocity of the wheel it
+        acts on, with a rate up to :meth:`~egress_vehicle.tire.Tire.max_slip_damping`; the force is held over
+        the step (the 6DOF side gets no tangential rate), which is stable only while that rate times dt
+        over the wheel mass stays below 2. Beyond, the braked tyres chatter step by step and the run
+        depends on round-off. (With the hull's speed the same dampers act on the whole vehicle.)
+
+        Raises:
+            ValueError: the step exceeds that limit.
+        """
+        damping = self.tire.max_slip_damping()
+        gain = damping * dt / self.wheel_mass
+        if not gain < 2.0:
+            limit = 2.0 * self.wheel_mass / damping
+            unit = 10.0 ** (math.floor(math.log10(limit)) - 2)
+            raise ValueError(
+                f"tire.slip_speed_source 'wheel' is not allowed at sim.dt_s {dt:g} s: the tyre's slip damping, up "
+                f"to {damping:.3g} N s/m on the {self.wheel_mass:g} kg wheel, held over the step gives "
+                f"{gain:.3g} (explicit stability needs < 2); use sim.dt_s <= "
+                f"{math.floor(limit / unit) * unit:.3g} s or 'hull'")
 
     def initial_spin_rates(self) -> np.ndarray:
         """Spin rates at the initial speed and the target slip (section 4.4 item 5), rad/s."""

@@ -110,19 +110,27 @@ def test_locked_wheels_hold_or_slide_as_adhesion_predicts(theta, holds):
         assert v == pytest.approx(-G * (np.sin(th) - 0.4 * np.cos(th)) * 2.0, rel=0.25)
 
 
-def test_slip_from_the_wheel_speed_damps_the_braked_pitch_oscillation():
-    """On a braked 20° slope the pitch transient (the vehicle is set down with equal strokes) is still
-    there after 5 s with the paper's slip speed (the hull's: 1.0 °/s over 5-6 s on the core layout); with
-    each wheel's own speed (Wong's definition, collocated with the force) it decays faster (0.16 °/s)."""
-    amplitude = {}
-    for source in ("hull", "wheel"):
-        overrides = {**_on_slope(20.0), "powertrain.torque_scale": 0.0, "tire.slip_speed_source": source}
-        _, _, _, rate = _simulate(overrides, 6.0, locked=True)
-        amplitude[source] = float(np.degrees(np.max(np.abs(rate[-500:]))))  # the last second
-    print(f"\nbraked 20 deg, pitch-rate amplitude over 5-6 s: hull {amplitude['hull']:.2f} deg/s, "
-          f"wheel {amplitude['wheel']:.2f} deg/s")
-    assert amplitude["hull"] > 0.5
-    assert amplitude["wheel"] < 0.5 * amplitude["hull"]
+def test_the_braked_pitch_transient_decays_the_same_from_a_start_moved_by_round_off():
+    """On a braked 20° slope the pitch transient (the vehicle is set down with equal strokes) decays over
+    6 s (1-s envelopes of the pitch rate 9.8, 7.8, 3.9, 2.3, 1.2, 1.0 °/s) and is still there after 5 s.
+
+    The run is deterministic: the hull set down 1e-12 m further along x gives the same envelopes (to 1e-11
+    measured) and the left and right wheels keep equal slips (to 1e-17). A tyre force that switched
+    chaotically step by step would amplify the 1e-12 m to the size of the transient within a second
+    (as the slip from the wheel's own speed does at the 2 ms step: divergence rate about 120/s), so
+    rtol 1e-6 separates the two by five orders of magnitude either way.
+    """
+    envelopes = []
+    for shift in (0.0, 1e-12):
+        overrides = {**_on_slope(20.0), "powertrain.torque_scale": 0.0}
+        overrides["init.hull_position_m"][0] += shift
+        _, _, tel, rate = _simulate(overrides, 6.0, locked=True)
+        envelopes.append(np.degrees(np.abs(rate).reshape(6, -1).max(axis=1)))
+        np.testing.assert_allclose(tel[tm.SLIP][0::2], tel[tm.SLIP][1::2], rtol=0, atol=1e-12)
+    print(f"\nbraked 20 deg, 1-s envelopes of the pitch rate: {np.round(envelopes[0], 2)} deg/s")
+    assert np.all(np.diff(envelopes[0]) < 0.0)
+    assert envelopes[0][-1] > 0.5
+    np.testing.assert_allclose(envelopes[1], envelopes[0], rtol=1e-6)
 
 
 @pytest.mark.parametrize("theta, climbs", [(15.0, True), (33.0, False)])

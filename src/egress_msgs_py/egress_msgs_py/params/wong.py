@@ -73,8 +73,9 @@ PARAMS: list[Param] = [
     Param("tire.slip_speed_source", "string", "hull", "-",
           "speed u of the slip: 'hull' (hull CG velocity along each wheel's substrate tangent) or 'wheel' (each "
           "wheel centre's velocity along its tangent)",
-          "section 3.5 ('u is the horizontal velocity of the hull'); 'wheel' is Wong's definition and damps the "
-          "pitch mode about three times faster on a braked slope (docs/vehicle.md)", V,
+          "section 3.5 ('u is the horizontal velocity of the hull'); 'wheel' is Wong's definition: its tyre "
+          "damping acts on the wheel's own mass, explicitly stable only for sim.dt_s <= 0.173 ms (refused above), "
+          "and there it damps the braked pitch mode as 'hull' does (docs/vehicle.md)", V,
           choices=("hull", "wheel")),
     # ------------------------------------------------------------------ substrate adhesion (section 3.5)
     Param("substrate.mu_p", "double", 0.6, "-", "peak coefficient of adhesion μ_p", T1, V, min=0.0, max=5.0),

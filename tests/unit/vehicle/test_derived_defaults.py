@@ -33,11 +33,11 @@ def test_the_default_cylinder_force_is_the_derived_fit_over_the_stroke():
     Its monomial basis over the 0.3 m stroke has condition number 6.3e6 (4.7e3 scaled and reduced by the
     constraints), which amplifies the round-off of the coefficients one by one: c_1 (5 kN/m, small by
     cancellation) of the defaults is 6e-8 off the fit solved in rational arithmetic while their force is
-    within 7e-11 W of it. The force over the stroke is what the model
-    uses and what the fit determines; its agreement bounds the rate's (Markov's inequality, 2 n²/L = 240/m)
-    and the coefficients' in the stroke-scaled basis (by the condition number). 1e-9 W is 34 µN, nothing
-    against the fit's own 2 % error; a 1 % change of the ride frequency moves the force by 0.18 W, of the
-    polytropic exponent by 0.034 W.
+    within 7e-11 W of it. The force over the stroke is what the model uses and what the fit determines;
+    its agreement bounds the rate's (Markov's inequality, 2 n²/L = 240/m) and the coefficients' in the
+    stroke-scaled basis (by the condition number). 1e-9 W is 34 µN, nothing against the fit's own 2 %
+    error; a 1 % change of the ride frequency moves the force by 0.18 W, of the polytropic exponent by
+    0.034 W.
     """
     p = SCHEMA.defaults()
     stroke = np.linspace(0.0, p["suspension.rebound_stroke_m"] + p["suspension.jounce_stroke_m"], 301)

@@ -117,7 +117,7 @@ def test_bad_input_is_one_clear_error(flat_params, level):
 
 def test_the_slip_from_the_wheel_speed_is_refused_at_a_step_its_tyre_damping_makes_unstable(flat_params):
     """k_t l_t(δ_max)² / (2 v_0) = 4e6 · 0.674 / 1.0 = 2.70 MN s/m on the 234 kg wheel, held over the step:
-    stable below dt = 2 m_w / 2.70e6 = 0.1735 ms, 23 times the 2 ms coupling step."""
+    stable below dt = 2 m_w / 2.70e6 = 0.1735 ms; the 2 ms coupling step gives 23 (limit 2)."""
     with pytest.raises(ValueError, match=r"tire.slip_speed_source 'wheel' is not allowed at sim.dt_s 0.002 s: "
                                          r".* gives 23.1 .* use sim.dt_s <= 0.000173 s or 'hull'"):
         WongVehicle(flat_params(tire__slip_speed_source="wheel"))

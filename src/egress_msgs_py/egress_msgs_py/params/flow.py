@@ -178,14 +178,14 @@ PARAMS += [
           "1: the flow advances within every coupling step, as issue 4 specifies; 10 swims 2.4x faster on the "
           "default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher (docs/flow.md, 'Flow window')",
           ("flow",), min=1, max=1000),
-    Param("flow.added_mass_every_steps", "integer", 10, "-",
+    Param("flow.added_mass_every_steps", "integer", 1, "-",
           "coupling steps between two measurements of the hull's added-mass operator from the flow's projection "
           "(at the next flow-window start)",
-          "the operator changes with the hull's position against the free surface, the ramp and the walls; in 10 "
-          "steps (20 ms) the hull moves at most 6 cm at the egress's 3 m/s, a quarter of a default cell, over which "
-          "it changes by a few per cent even one cell from a wall (docs/flow.md), far inside the correction's "
-          "stability margin (an error below the hull's own mass); measuring costs about as much as a flow sub-step's "
-          "pressure projection, so every step would add about 40 % to the flow", ("flow",), min=1, max=100000),
+          "1: every flow advance. Afloat and on the slope the operator changes by a few per cent in 10 steps, but "
+          "where water is squeezed between the hull and the ramp plate it changes by large factors within a few "
+          "steps: measured every 10 steps, the 25 deg egress diverged at the crest (14.3 s), measured every step it "
+          "ran to its decision (docs/flow.md); measuring adds about 40 % to a flow step", ("flow",),
+          min=1, max=100000),
     Param("flow.telemetry_every_steps", "integer", 50, "-",
           "coupling steps between two flow-telemetry messages (free surface; water fraction and velocity at cell "
           "centres)",

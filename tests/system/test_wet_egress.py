@@ -4,7 +4,6 @@ to its decision, then `egress report` on the run directory."""
 from __future__ import annotations
 
 import json
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -22,25 +21,20 @@ def egress_25deg(tmp_path_factory, scenarios) -> tuple[dict, Path]:
     out = tmp_path_factory.mktemp("egress25")
     proc = subprocess.run([*EGRESS, "run", str(scenarios / "egress_25deg.yaml"), "--out", str(out), "--quiet"],
                           capture_output=True, text=True, timeout=1500)
-    assert proc.returncode in (0, 1), proc.stderr[-3000:]
+    assert proc.returncode == 0, proc.stderr[-3000:]
     (run_dir,) = [d for d in out.iterdir() if d.is_dir()]
     return json.loads((run_dir / "summary.json").read_text()), run_dir
 
 
-def test_the_wet_25deg_egress_swims_bears_and_climbs_to_the_crest(egress_25deg):
+def test_the_wet_25deg_egress_runs_to_a_decision(egress_25deg):
     """The hull-flow coupling stays stable through the approach afloat, the wheels bearing with the hull
-    one to three cells above the plate and the climb to the crest: the phases come in the order of an
-    egress, and the hull's added mass the flow measures falls as the hull leaves the water. A run that
-    ends in a blow-up fails with the step and the quantity named, and decides nothing."""
+    one to three cells above the plate, the climb to the crest and the squeeze of the water held between
+    hull and plate there: the run ends on a decided outcome, never on a blow-up, its phases come in the
+    order of an egress, and the hull's added mass the flow measures falls as the hull leaves the water."""
     summary, run_dir = egress_25deg
+    assert summary["status"] == "succeeded", summary["reason"]
     o = summary["outcome"]
-    if summary["status"] == "failed":
-        assert re.match(r"flow_node reported an error: step \d+: hull flow force [xz] flipped sign and grew", summary["reason"])
-        assert not o["decided"]
-        o = o["partial"]
-    else:
-        assert summary["status"] == "succeeded" and o["decided"]
-    assert o["was_in_water"]
+    assert o["decided"] and o["was_in_water"]
     # measured 7.05 s: 12 m of water at about 1.7 m/s from the 5 mph start
     assert 6.0 < o["wheel_contact_at_s"] < 8.5
     assert o["wheel_contact_at_s"] < o["all_wheels_on_ramp_at_s"] < o["front_wheels_past_inflection_at_s"]
@@ -49,13 +43,6 @@ def test_the_wet_25deg_egress_swims_bears_and_climbs_to_the_crest(egress_25deg):
     added = [s.values[telemetry.HULL_ADDED_MASS][1] for s in steps]
     # afloat the heave added mass is about 2.4 times the 28 t hull; it falls as the hull leaves the water
     assert 55e3 < added[100] < 95e3 and min(added[-500:]) < 0.5 * added[100]
-
-
-@pytest.mark.xfail(strict=True, reason="the coupling diverges at the crest at about 14.3 s, where water held in the "
-                                       "under-resolved gap between hull and plate is squeezed (docs/egress.md)")
-def test_the_wet_25deg_egress_runs_to_a_decision(egress_25deg):
-    summary, _ = egress_25deg
-    assert summary["status"] == "succeeded" and summary["outcome"]["decided"]
 
 
 def test_report_draws_the_wet_egress(egress_25deg, tmp_path):

@@ -21,7 +21,7 @@
     run:
       duration_s: 30.0               # contact at about 7 s; the rear axle then has 11.5 m to the inflection
                                      # point: 30 s leaves room for a climb at 1 m/s or a stall and slide back
-                                     # (decided at 14.9 s, docs/vehicle.md)
+                                     # (decided at 15.0 s, docs/egress.md)
     outcome:
       kind: ramp_climb
     vehicle:

@@ -8,7 +8,7 @@
   ros__parameters:
     run:
       duration_s: 30.0               # as the baseline; a half-torque climb is slower to stall and roll back
-                                     # (decided at 14.7 s, docs/vehicle.md)
+                                     # (decided at 14.7 s, docs/egress.md)
     outcome:
       kind: ramp_climb
     vehicle:

@@ -11,7 +11,7 @@
 /**:
   ros__parameters:
     run:
-      duration_s: 30.0               # as the baseline (decided at 21.1 s, docs/vehicle.md)
+      duration_s: 30.0               # as the baseline (decided at 21.1 s, docs/egress.md)
     outcome:
       kind: ramp_climb
     vehicle:

@@ -288,9 +288,9 @@ class FlowStepResult:
     net_inflow: float
     pressure_iterations: int
     added_mass: dict[str, np.ndarray] = field(default_factory=dict)
-    """Per body (when the advance was asked to measure it), the added-mass matrix (3 x 3 per unit span, rows (F_x, F_z, M_y), columns (u, w, q)) of the
-    advance's first projection: the reaction to the change of the body's velocity since the last advance
-    that the loads hold (:mod:`egress_flow.added_mass`)."""
+    """Per body (when the advance was asked to measure it), the added-mass matrix (3 x 3 per unit span,
+    rows (F_x, F_z, M_y), columns (u, w, q)) of the advance's first projection: the reaction to the change
+    of the body's velocity since the last advance that the loads hold (:mod:`egress_flow.added_mass`)."""
 
 
 def stable_time_step(

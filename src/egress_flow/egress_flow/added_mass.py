@@ -30,7 +30,7 @@ from typing import Sequence
 import numpy as np
 
 from .grid import Grid, divergence
-from .immersed import RigidBody, SurfaceSamples
+from .immersed import SurfaceSamples
 from .projection import Projection
 
 SOLVE_RTOL = 1e-4
@@ -43,20 +43,19 @@ BodyFaces = Sequence[tuple[tuple[slice, slice], np.ndarray]]
 solid's fraction is the larger, as in the projection)."""
 
 
-def added_mass_operator(grid: Grid, projection: Projection, h: float, body: RigidBody, pose: tuple[float, float, float],
+def added_mass_operator(grid: Grid, projection: Projection, h: float, pose: tuple[float, float, float],
                         faces: BodyFaces, face_xz: Sequence[tuple[np.ndarray, np.ndarray]],
-                        offset_cells: float, obstacle: np.ndarray | None = None) -> np.ndarray:
-    """Added-mass matrix (3 x 3, per unit span: kg/m, kg, kg m) of ``body`` at ``pose`` in the last projection.
+                        samples: SurfaceSamples) -> np.ndarray:
+    """Added-mass matrix (3 x 3, per unit span: kg/m, kg, kg m) of a body at ``pose`` in the last projection.
 
     Args:
         grid: the grid.
         projection: the projection whose matrix (of the sub-step of length ``h``) was assembled last.
         h: that sub-step (s).
-        body: the body; pose: its pose in that sub-step.
+        pose: the body's pose in that sub-step.
         faces: its face windows and solid fractions (:data:`BodyFaces`).
         face_xz: the face coordinates (X, Z) per axis.
-        offset_cells, obstacle: the surface-load sampling offset and the static solid the samples keep out of
-            (:func:`egress_flow.immersed.surface_load`).
+        samples: the body's surface samples at ``pose``, those of its load (:func:`egress_flow.immersed.surface_load`).
     """
     px, pz, _ = pose
     rhs = np.zeros((*grid.shape, 3))
@@ -75,5 +74,4 @@ def added_mass_operator(grid: Grid, projection: Projection, h: float, body: Rigi
     if not np.any(rhs):
         return np.zeros((3, 3))  # the body covers no face of the grid
     dp = projection.solve(rhs, SOLVE_RTOL)
-    samples = SurfaceSamples.of(grid, body, pose, offset_cells, obstacle)
     return np.column_stack([-h * samples.pressure_load(grid, dp[..., j]) for j in range(3)])

@@ -53,7 +53,7 @@ import numpy as np
 from .added_mass import added_mass_operator
 from .fluids import Fluids
 from .grid import Grid, bilinear, face_average, interior
-from .immersed import RigidBody, SurfaceLoad, ramp_polygon, signed_distance, solid_fractions, surface_load
+from .immersed import RigidBody, SurfaceLoad, SurfaceSamples, ramp_polygon, signed_distance, solid_fractions
 from .momentum import SCHEMES, ghost_pad, mass_sweeps, transport, viscous
 from .projection import PressureSolveError, Projection
 from .propeller import disc_area_fractions, projected_weight
@@ -584,13 +584,14 @@ class FlowSolver:
             max_cfl = max(max_cfl, h * max(float(np.max(np.abs(self.u))) / g.spacing[0], float(np.max(np.abs(self.w))) / g.spacing[1]))
             tau = self.time + h - t0
             poses = [tuple(np.add(b.pose, np.multiply(b.velocity, tau))) for b in bodies]
-            disc_results, its, measured = self._substep(h, bodies, poses, discs, measure_added_mass=measure_added_mass and substeps == 1)
-            added.update(measured)
+            disc_results, its, owned = self._substep(h, bodies, poses, discs)
             iters += its
-            for b, pose in zip(bodies, poses):
-                ld = surface_load(g, b, pose, self.p, self.u, self.w, self.mu_eff, self.config.sample_offset_cells,
-                                  self.ramp_polygon)
+            for b, pose, faces in zip(bodies, poses, owned):
+                samples = SurfaceSamples.of(g, b, pose, self.config.sample_offset_cells, self.ramp_polygon)
+                ld = samples.load(g, b, pose, self.p, self.u, self.w, self.mu_eff)
                 acc[b.name] += h * np.array([ld.fx, ld.fz, ld.my, ld.fx_pressure, ld.fz_pressure])
+                if measure_added_mass and substeps == 1:  # the projection of this sub-step is the last one
+                    added[b.name] = added_mass_operator(g, self.projection, h, pose, faces, self._face_xz, samples)
             remaining -= h
         loads = {name: SurfaceLoad(*(v / dt_couple)) for name, v in acc.items()}
         vol = self.water_volume()
@@ -598,8 +599,10 @@ class FlowSolver:
         return FlowStepResult(self.time, loads, disc_results, substeps, max_cfl, vol, (vol - self.volume0 - inflow) / self.volume0,
                               inflow, iters, added)
 
-    def _substep(self, h: float, bodies: Sequence[RigidBody], poses, discs: Sequence[DiscInput],
-                 measure_added_mass: bool = False) -> tuple[list[DiscResult], int, dict[str, np.ndarray]]:
+    def _substep(self, h: float, bodies: Sequence[RigidBody], poses,
+                 discs: Sequence[DiscInput]) -> tuple[list[DiscResult], int, list]:
+        """One sub-step; returns the disc results, the pressure iterations and each body's own faces
+        (:data:`egress_flow.added_mass.BodyFaces`)."""
         g = self.grid
         fl = self.fluids
         rho_old = fl.density(self.alpha)
@@ -649,9 +652,4 @@ class FlowSolver:
                 i, k = min(idx[0], g.shape[0] - 1), min(idx[1], g.shape[1] - 1)
                 raise FlowBlowUp(self.step_count, g.centres(0)[i], g.centres(1)[k], name, "non-finite value")
         self.u, self.w, self.p = u, w, p
-        added = {}
-        if measure_added_mass:
-            added = {b.name: added_mass_operator(g, self.projection, h, b, pose, faces, self._face_xz,
-                                                 self.config.sample_offset_cells, self.ramp_polygon)
-                     for b, pose, faces in zip(bodies, poses, owned)}
-        return results, stats.iterations, added
+        return results, stats.iterations, owned

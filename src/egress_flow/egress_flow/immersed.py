@@ -267,6 +267,25 @@ class SurfaceSamples:
         return bilinear_at(p, self.at_c) - self.delta * (self.nx * bilinear_at(dpdx, self.at_u)
                                                           + self.nz * bilinear_at(dpdz, self.at_w))
 
+    def load(self, grid: Grid, body: RigidBody, pose: tuple[float, float, float], p: np.ndarray, u: np.ndarray,
+             w: np.ndarray, mu_eff: np.ndarray) -> SurfaceLoad:
+        """Pressure and shear load of the fields on the surface (:func:`surface_load`)."""
+        ps = self.surface_pressure(grid, p)
+        us, ws = bilinear_at(u, self.at_u), bilinear_at(w, self.at_w)
+        ub, wb = body.point_velocity(self.x, self.z, pose)
+        tx, tz = -self.nz, self.nx
+        slip = (us - ub) * tx + (ws - wb) * tz
+        tau = bilinear_at(mu_eff, self.at_c) * slip / self.delta
+        fxq = (-ps * self.nx + tau * tx) * self.ds
+        fzq = (-ps * self.nz + tau * tz) * self.ds
+        return SurfaceLoad(
+            fx=float(np.sum(fxq)),
+            fz=float(np.sum(fzq)),
+            my=float(np.sum(self.rz * fxq - self.rx * fzq)),
+            fx_pressure=float(np.sum(-ps * self.nx * self.ds)),
+            fz_pressure=float(np.sum(-ps * self.nz * self.ds)),
+        )
+
     def pressure_load(self, grid: Grid, p: np.ndarray) -> np.ndarray:
         """(F_x, F_z, M_y) of the pressure ``p`` alone on the surface (linear in ``p``)."""
         ps = self.surface_pressure(grid, p)
@@ -297,19 +316,5 @@ def surface_load(
         offset_cells: sampling offset ``delta`` in cell sizes (outside the penalisation band).
         obstacle: the static solid's polygon (the ramp plate) that no sample may lie in, or None.
     """
-    sm = SurfaceSamples.of(grid, body, pose, offset_cells, obstacle)
-    ps = sm.surface_pressure(grid, p)
-    us, ws = bilinear_at(u, sm.at_u), bilinear_at(w, sm.at_w)
-    ub, wb = body.point_velocity(sm.x, sm.z, pose)
-    tx, tz = -sm.nz, sm.nx
-    slip = (us - ub) * tx + (ws - wb) * tz
-    tau = bilinear_at(mu_eff, sm.at_c) * slip / sm.delta
-    fxq = (-ps * sm.nx + tau * tx) * sm.ds
-    fzq = (-ps * sm.nz + tau * tz) * sm.ds
-    return SurfaceLoad(
-        fx=float(np.sum(fxq)),
-        fz=float(np.sum(fzq)),
-        my=float(np.sum(sm.rz * fxq - sm.rx * fzq)),
-        fx_pressure=float(np.sum(-ps * sm.nx * sm.ds)),
-        fz_pressure=float(np.sum(-ps * sm.nz * sm.ds)),
-    )
+    return SurfaceSamples.of(grid, body, pose, offset_cells, obstacle).load(grid, body, pose, p, u, w, mu_eff)
+

@@ -39,6 +39,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from egress_msgs_py.ramp_profile import RampProfile
+
 from .grid import Grid, bilinear_at, bilinear_weights, diff
 
 
@@ -84,25 +86,9 @@ class RigidBody:
 
 
 def ramp_polygon(foot_x: float, foot_z: float, angle_deg: float, height: float, thickness: float, x_end: float) -> np.ndarray:
-    """The ramp plate as a world polygon (counter-clockwise).
-
-    Top surface: from (foot_x, foot_z) rising at ``angle_deg`` to the inflection point ``height`` above
-    foot_z, then horizontal to ``x_end``; the plate is ``thickness`` thick below that line (offset along
-    the surface normal), with water free to flow under it.
-    """
-    if not 0.0 < angle_deg < 90.0:
-        raise ValueError(f"ramp angle {angle_deg!r} deg is not allowed: expected in (0, 90)")
-    if not (height > 0 and thickness > 0):
-        raise ValueError(f"ramp height {height!r} m and thickness {thickness!r} m are not allowed: expected > 0")
-    th = np.radians(angle_deg)
-    x1 = foot_x + height / np.tan(th)
-    if x_end <= x1:
-        raise ValueError(f"ramp end x {x_end!r} m is not allowed: expected beyond the inflection point x = {x1:.3f} m")
-    top = foot_z + height
-    p0b = (foot_x + thickness * np.sin(th), foot_z - thickness * np.cos(th))
-    s = (height - thickness + thickness * np.cos(th)) / np.sin(th)
-    p1b = (p0b[0] + s * np.cos(th), top - thickness)
-    return np.array([(foot_x, foot_z), p0b, p1b, (x_end, top - thickness), (x_end, top), (x1, top)])
+    """The ramp plate as a world polygon (counter-clockwise): :meth:`RampProfile.polygon` of the profile
+    rising from (foot_x, foot_z) at ``angle_deg`` by ``height``, ``thickness`` thick, to ``x_end``."""
+    return RampProfile(float(np.radians(angle_deg)), foot_x, foot_z, height).polygon(thickness, x_end)
 
 
 def signed_distance(poly: np.ndarray, x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -33,12 +33,12 @@ from matplotlib.patches import Circle, Polygon
 from matplotlib.ticker import MaxNLocator
 
 from egress_flow.hull_geometry import HullShape
-from egress_flow.immersed import ramp_polygon
 from egress_msgs_py import telemetry as tm
 from egress_msgs_py.frames import pitch_of, quat_to_matrix
+from egress_msgs_py.ramp_profile import RampProfile
 from egress_vehicle.substrate import Substrate
 
-from .outcome import RampClimb, keel_depth
+from .outcome import keel_depth
 
 if TYPE_CHECKING:  # the reader decodes ROS messages; the drawing needs only its arrays
     from .run_data import FlowFrame, RunData
@@ -78,8 +78,8 @@ def ramp_extent(data: RunData) -> np.ndarray | None:
     """Distance of the front axle past the ramp foot along the surface, m, per body state (None without a ramp)."""
     if data.params["substrate.angle_deg"] <= 0.0:
         return None
-    climb = RampClimb(data.params)
-    return np.array([climb.extent(x) for x in data.wheel_position[:, :, 0].max(axis=1)])
+    ramp = RampProfile.from_params(data.params)
+    return np.array([ramp.distance_along(x) for x in data.wheel_position[:, :, 0].max(axis=1)])
 
 
 def silhouette(params: dict[str, Any], position: np.ndarray, quaternion: np.ndarray) -> np.ndarray:
@@ -155,7 +155,7 @@ def _z_range(data: RunData, snaps: Sequence[Snapshot]) -> tuple[float, float]:
     if snaps[0].frame is not None:
         return p["flow.domain.z0_m"], p["flow.domain.z0_m"] + p["flow.domain.height"]
     tops, bottoms = [], []
-    ramp = Substrate.from_params(p)
+    ramp = RampProfile.from_params(p)
     for s in snaps:
         hull = silhouette(p, data.hull_position[s.row], data.hull_quaternion[s.row])
         tops.append(hull[:, 1].max())
@@ -171,8 +171,7 @@ def _draw_substrate(ax: Any, p: dict[str, Any], xlim: tuple[float, float], zmin:
         ax.fill_between(xs, ramp.surface_z(xs), zmin - 1.0, color=SUBSTRATE_FACE, zorder=3)
         ax.plot(xs, ramp.surface_z(xs), color="k", lw=1.0, zorder=3)
     elif ramp.angle_rad > 0.0:
-        plate = ramp_polygon(ramp.foot_x, ramp.foot_z, p["substrate.angle_deg"], ramp.height,
-                             p["flow.ramp.thickness"], max(xlim[1], ramp.inflection_x) + 1.0)
+        plate = ramp.polygon(p["flow.ramp.thickness"], max(xlim[1], ramp.inflection_x) + 1.0)
         ax.add_patch(Polygon(plate, closed=True, facecolor=SUBSTRATE_FACE, edgecolor="k", lw=1.0, zorder=3))
 
 
@@ -287,9 +286,9 @@ def time_histories_figure(data: RunData, snaps: Sequence[Snapshot], path: Path) 
             ax.plot(data.t, data.hull_position[:, 0], color="k")
             ax.set_ylabel("hull CG x (m)")
         else:
-            climb = RampClimb(p)
+            slope = RampProfile.from_params(p).slope_length
             ax.plot(data.t, extent, color="k", label="front axle")
-            ax.axhline(climb.slope_length, color="0.4", ls=":", label=f"inflection point ({climb.slope_length:.2f} m)")
+            ax.axhline(slope, color="0.4", ls=":", label=f"inflection point ({slope:.2f} m)")
             ax.axhline(0.0, color="0.6", ls="-", lw=0.6)
             ax.set_ylabel("distance along ramp\npast its foot (m)")
             ax.legend(fontsize=8, loc="best")

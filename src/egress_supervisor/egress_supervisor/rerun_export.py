@@ -21,6 +21,7 @@ import rerun as rr
 
 from egress_msgs_py import topics
 from egress_msgs_py.frames import pitch_of
+from egress_msgs_py.ramp_profile import RampProfile
 
 from . import bag
 from .report import WATER_RGB
@@ -77,9 +78,7 @@ def export(bag_dir: str | Path, out: str | Path | None = None) -> Path:
                          columns=rr.Points3D.columns(positions=wheels).partition([n] * len(states)))
         rec.log("world/wheels", rr.Points3D.from_fields(radii=[radius]), static=True)
     if params:
-        from egress_vehicle.substrate import Substrate
-
-        ramp = Substrate.from_params(params)
+        ramp = RampProfile.from_params(params)
         xs = np.linspace(min(pos[:, 0].min(), ramp.foot_x) - 5.0, max(pos[:, 0].max(), ramp.foot_x) + 10.0, 400)
         strip = np.column_stack([xs, np.zeros_like(xs), ramp.surface_z(xs)])
         rec.log("world/substrate", rr.LineStrips3D([strip]), static=True)

@@ -1,14 +1,8 @@
 """Hard substrate: flat ground, a ramp with a sloped part and a horizontal top.
 
-Egress paper section 2.1 (Fig. 3) and section 3.5 items 7-8. The ramp profile
-in the world x-z plane (uniform in y) is::
-
-    z(x) = z_foot                          x <= x_foot        (ground, dry runs only)
-           z_foot + (x - x_foot) tan θ     x_foot < x < x_infl (slope)
-           z_foot + H                      x >= x_infl         (horizontal top)
-
-with the inflection point at ``x_infl = x_foot + H / tan θ``. Flat ground is the
-case θ = 0.
+Egress paper section 2.1 (Fig. 3) and section 3.5 items 7-8. The profile z(x) in the world x-z plane
+(uniform in y) is the contract's :class:`~egress_msgs_py.ramp_profile.RampProfile`: ground (dry runs
+only) before the foot, the slope up to the inflection point, the horizontal top beyond.
 
 The overlap ``d`` of a wheel of radius R with centre c is measured normal to the
 surface (section 2.1): ``d = R - dist``, with ``dist`` the distance from c to the
@@ -40,10 +34,11 @@ direction are continuous in the wheel position.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 from typing import Any, Mapping
 
 import numpy as np
+
+from egress_msgs_py.ramp_profile import RampProfile
 
 
 @dataclass(frozen=True)
@@ -80,58 +75,34 @@ def _clamped_to_end(x: np.ndarray, z: np.ndarray, dist: np.ndarray, nx: np.ndarr
 
 
 @dataclass(frozen=True)
-class Substrate:
-    """A ramp (or flat ground) defined by angle, foot position and height.
+class Substrate(RampProfile):
+    """The ramp profile as a hard substrate: the profile with the contact's rounding of the inflection
+    point and what lies before the foot.
 
     Args:
-        angle_rad: slope angle θ (0 gives flat ground).
-        foot_x: world x of the ramp foot, m.
-        foot_z: world z of the ramp foot (and of the ground before it), m.
-        height: rise H of the slope from the foot to the inflection point, m.
+        angle_rad, foot_x, foot_z, height: the :class:`~egress_msgs_py.ramp_profile.RampProfile`.
         transition: width w of the gradual direction change at the inflection point, m.
         ground_before_foot: True for dry runs (ground before the foot); False when
             open water lies before the ramp (no substrate there).
 
     Raises:
-        ValueError: an angle outside [0, 90) deg, a negative height or width, or a slope
-            shorter (in x) than half the transition width.
+        ValueError: the profile's, or a negative width or a slope shorter (in x) than half the
+            transition width (:meth:`~egress_msgs_py.ramp_profile.RampProfile.check_transition`).
     """
 
-    angle_rad: float
-    foot_x: float
-    foot_z: float
-    height: float
     transition: float
     ground_before_foot: bool = True
 
     def __post_init__(self) -> None:
-        if not 0.0 <= self.angle_rad < np.pi / 2:
-            raise ValueError(f"substrate angle {np.degrees(self.angle_rad):g} deg is not allowed: expected [0, 90) deg")
-        if self.height < 0.0 or self.transition < 0.0:
-            raise ValueError(f"substrate height {self.height:g} m and transition {self.transition:g} m must be >= 0")
-        if self.angle_rad > 0.0 and self.height / np.tan(self.angle_rad) <= self.transition / 2:
-            raise ValueError(f"substrate slope of {self.height / np.tan(self.angle_rad):g} m in x is not allowed: "
-                             f"expected more than half the transition width {self.transition:g} m")
+        super().__post_init__()
+        self.check_transition(self.transition)
 
     @classmethod
     def from_params(cls, p: Mapping[str, Any]) -> "Substrate":
         """The substrate of a validated parameter dict (``substrate.*`` of ``params.core``)."""
-        return cls(angle_rad=float(np.radians(p["substrate.angle_deg"])), foot_x=p["substrate.foot_x_m"],
-                   foot_z=p["substrate.foot_z_m"], height=p["substrate.height_m"],
+        profile = RampProfile.from_params(p)
+        return cls(angle_rad=profile.angle_rad, foot_x=profile.foot_x, foot_z=profile.foot_z, height=profile.height,
                    transition=p["substrate.transition_m"], ground_before_foot=p["substrate.ground_before_foot"])
-
-    @cached_property
-    def inflection_x(self) -> float:
-        """World x of the inflection point (inf for flat ground)."""
-        if self.angle_rad == 0.0:
-            return np.inf
-        return self.foot_x + self.height / np.tan(self.angle_rad)
-
-    def surface_z(self, x: np.ndarray) -> np.ndarray:
-        """Height of the (sharp-cornered) profile at world x."""
-        x = np.asarray(x, dtype=float)
-        rise = np.clip((x - self.foot_x) * np.tan(self.angle_rad), 0.0, self.height if self.angle_rad else 0.0)
-        return self.foot_z + rise
 
     def _ramp_face(self, x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Distance and direction (n_x, n_z) of points from the ramp plate, with the smoothed inflection point."""
@@ -139,7 +110,7 @@ class Substrate:
             dist, nx, nz = z - self.foot_z, np.zeros_like(x), np.ones_like(x)
             return _clamped_to_end(x, z, dist, nx, nz, x < self.foot_x, self.foot_x, self.foot_z)
         w = max(self.transition, 1e-9)
-        x_i, z_i = self.inflection_x, self.foot_z + self.height
+        x_i, z_i = self.inflection_x, self.top_z
         angle = self.angle_rad * (1.0 - _smoothstep((x - (x_i - w / 2)) / w))
         nx, nz = -np.sin(angle), np.cos(angle)
         dist = nx * (x - x_i) + nz * (z - z_i)      # from the surface line pivoting about the inflection point

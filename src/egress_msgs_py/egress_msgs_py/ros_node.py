@@ -62,7 +62,8 @@ class ContractNode(Node):
         context: the rclpy context (in-process runs use one per run).
 
     Raises:
-        ParameterError: a parameter value refused by its descriptor or the schema.
+        ParameterError: a parameter value refused by its descriptor or the schema, or values that break
+            one of the schema's rules across parameters.
     """
 
     def __init__(self, name: str, role: str, *, overrides: Mapping[str, Any] | None = None,
@@ -91,6 +92,7 @@ class ContractNode(Node):
                 raise ParameterError(f"parameter '{p.name}' refused ({exc}); expected {p.allowed()}") from None
             value = self.get_parameter(p.name).value
             values[p.name] = p.check(list(value) if p.kind.endswith("_array") else value)
+        SCHEMA.check_rules(values)
         return values
 
     # ------------------------------------------------------------------ readiness and status

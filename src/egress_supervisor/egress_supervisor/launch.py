@@ -63,10 +63,6 @@ def prepare(scenario: str | Path, out_dir: str | Path = "bags", duration: float 
         outcome.make(params)
     except ValueError as exc:
         raise ParameterError(str(exc)) from None
-    n = len(params["vehicle.wheel_x_m"])
-    if not len(params["vehicle.wheel_y_m"]) == len(params["vehicle.wheel_z_m"]) == n:
-        raise ParameterError(f"vehicle.wheel_x_m, wheel_y_m and wheel_z_m must have one entry per wheel "
-                             f"(got {n}, {len(params['vehicle.wheel_y_m'])}, {len(params['vehicle.wheel_z_m'])})")
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise ParameterError(f"--out '{out}' exists and is not a directory")

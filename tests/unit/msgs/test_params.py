@@ -95,3 +95,20 @@ def test_exponent_floats_are_numbers_as_in_yaml_1_2(tmp_path):
     values = SCHEMA.validate(read_scenario(f))
     assert values["linear.tire_k_Npm"] == 1.5e5 and values["linear.suspension_k_Npm"] == 2e4
     assert values["linear.suspension_c_Nspm"] == 2000.0
+
+
+def test_rules_across_parameters_refuse_in_one_line():
+    with pytest.raises(ParameterError, match=r"^vehicle.wheel_x_m, vehicle.wheel_y_m and vehicle.wheel_z_m have "
+                                             r"8, 2 and 8 entries: expected the same length, one entry per wheel$"):
+        SCHEMA.validate({"vehicle.wheel_y_m": [1.0, -1.0]})
+    with pytest.raises(ParameterError, match=r"^ramp slope of 0.1 m in x is not allowed: expected more than half "
+                                             r"the transition width 0.3 m \(substrate.transition_m\)$"):
+        SCHEMA.validate({"substrate.angle_deg": 45.0, "substrate.height_m": 0.1, "substrate.transition_m": 0.3})
+
+
+def test_a_rule_applies_where_all_its_parameters_are_declared():
+    flow = {p.name: p.default for p in SCHEMA.for_node("flow")}
+    assert "substrate.transition_m" not in flow
+    SCHEMA.check_rules({**flow, "substrate.height_m": 0.1, "substrate.angle_deg": 45.0})
+    with pytest.raises(ParameterError, match="one entry per wheel"):
+        SCHEMA.check_rules({**flow, "vehicle.wheel_z_m": [0.0]})

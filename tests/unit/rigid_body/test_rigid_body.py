@@ -160,14 +160,6 @@ def test_added_mass_correction_keeps_a_light_body_stable():
     assert np.max(np.abs(run(False)[-10:])) > 1e3 * F0 / (m + A)  # the lagged exchange diverges
 
 
-def test_from_params_refuses_wheel_lists_of_different_lengths():
-    from egress_msgs_py.params import SCHEMA
-
-    p = SCHEMA.validate({"vehicle.wheel_y_m": [1.0, -1.0]})
-    with pytest.raises(ValueError, match="same length"):
-        VehicleBodies.from_params(p)
-
-
 @pytest.mark.parametrize("window", [5, 10])
 def test_added_mass_correction_over_a_flow_window(window):
     """A flow advanced once per window of N steps: its reaction F = F0 - A a_w to the window's mean

@@ -17,7 +17,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import TYPE_CHECKING, Any, Iterable, Mapping
+
+if TYPE_CHECKING:
+    from .rules import Rule
 
 KINDS = ("double", "integer", "bool", "string", "double_array", "integer_array", "string_array")
 NODES = ("supervisor", "flow", "vehicle")
@@ -130,14 +133,19 @@ class Param:
 
 
 class Schema:
-    """An ordered, name-indexed set of :class:`Param`."""
+    """An ordered, name-indexed set of :class:`Param`, with the rules that span several of them
+    (:class:`~egress_msgs_py.params.rules.Rule`)."""
 
-    def __init__(self, params: Iterable[Param]):
+    def __init__(self, params: Iterable[Param], rules: Iterable[Rule] = ()):
         self._params: dict[str, Param] = {}
         for p in params:
             if p.name in self._params:
                 raise ValueError(f"parameter {p.name!r} declared twice")
             self._params[p.name] = p
+        self.rules = tuple(rules)
+        for rule in self.rules:
+            for name in rule.names:
+                self.known(name)
 
     def __iter__(self):
         return iter(self._params.values())
@@ -161,12 +169,26 @@ class Schema:
 
         Raises:
             ParameterError: for an unknown name, a wrong type or a value out of range,
-                naming the parameter, the value and what is allowed.
+                naming the parameter, the value and what is allowed; or values that break a rule
+                (:meth:`check_rules`).
         """
         out = self.defaults()
         for name, value in values.items():
             out[name] = self.known(name).check(value)
+        self.check_rules(out)
         return out
+
+    def check_rules(self, values: Mapping[str, Any]) -> None:
+        """Apply every rule whose parameters are all in ``values`` (checked values, flat dotted names).
+
+        Raises:
+            ParameterError: the first rule broken, in one line.
+        """
+        for rule in self.rules:
+            if all(name in values for name in rule.names):
+                message = rule.violation(values)
+                if message is not None:
+                    raise ParameterError(message)
 
     def known(self, name: str) -> Param:
         """The parameter called ``name``.
@@ -266,9 +288,9 @@ def read_scenario(path: str | Path) -> dict[str, Any]:
 
 
 def _build() -> Schema:
-    from . import core, flow, wong  # noqa: PLC0415 (tables import Param from here)
+    from . import core, flow, rules, wong  # noqa: PLC0415 (tables import Param from here)
 
-    return Schema([*core.PARAMS, *wong.PARAMS, *flow.PARAMS])
+    return Schema([*core.PARAMS, *wong.PARAMS, *flow.PARAMS], rules.RULES)
 
 
 SCHEMA = _build()

@@ -27,6 +27,10 @@ def markdown() -> str:
             if isinstance(p.default, list) else (f"{p.default:g}" if isinstance(p.default, float) else str(p.default))
         lines.append(f"| `{p.name}` | {p.kind} | {default} | {p.unit} | {p.allowed()} | {', '.join(p.nodes)} | "
                      f"{p.description} | {p.source} |")
+    lines += ["", "## Rules across parameters", "",
+              "Checked by `egress run` on the whole scenario and by each node on the parameters it declares.", "",
+              "| parameters | rule |", "|---|---|"]
+    lines += [f"| {', '.join(f'`{name}`' for name in rule.names)} | {rule.description} |" for rule in SCHEMA.rules]
     return "\n".join(lines) + "\n"
 
 

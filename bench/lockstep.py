@@ -18,7 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from egress_flow.rigid_body import VehicleBodies
+from egress_flow.rigid_body import BodiesConfig, VehicleBodies
 from egress_msgs_py.params import SCHEMA, read_scenario
 from egress_supervisor import launch
 from egress_vehicle.node import make_model
@@ -28,7 +28,7 @@ SCENARIO = ROOT / "scenarios" / "drop_test.yaml"
 
 
 def physics_only(params: dict, steps: int) -> float:
-    bodies, model = VehicleBodies.from_params(params), make_model(params)
+    bodies, model = VehicleBodies.from_config(BodiesConfig.from_params(params)), make_model(params)
     dt_ns = int(round(params["sim.dt_s"] * 1e9))
     t0 = time.perf_counter()
     for k in range(steps):

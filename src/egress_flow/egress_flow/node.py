@@ -28,7 +28,7 @@ from .divergence import DivergenceDetector, Limits
 from .field_sampling import block_centres, block_counts, block_mean, cell_velocity
 from .flow_solver import BodyOutsideDomain, FlowBlowUp
 from .projection import PressureSolveError
-from .rigid_body import Loads, NumericalBlowUp, VehicleBodies
+from .rigid_body import BodiesConfig, Loads, NumericalBlowUp, VehicleBodies
 from .water import Water, WaterLoads
 
 
@@ -40,7 +40,7 @@ class FlowNode(ContractNode):
         p = self.params
         self.dt_ns = int(round(p["sim.dt_s"] * 1e9))
         self.dt = self.dt_ns * 1e-9
-        self.bodies = VehicleBodies.from_params(p)
+        self.bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
         self.water = Water(p, self.bodies) if p["flow.enabled"] else None
         self.divergence = DivergenceDetector(Limits.from_params(p))
         self._wheel_torque = np.zeros(self.bodies.n)

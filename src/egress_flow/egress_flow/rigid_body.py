@@ -219,6 +219,39 @@ class _HeldLoads:
 
 
 # ---------------------------------------------------------------------------- the system
+@dataclass(frozen=True)
+class BodiesConfig:
+    """The bodies and their initial state (``vehicle.*`` masses, inertias and wheel layout, ``init.*``,
+    ``sim.gravity_mps2``), SI; inertias are principal moments (xx, yy, zz) about each CG, hull frame."""
+
+    hull_mass_kg: float
+    hull_inertia_kgm2: tuple[float, float, float]
+    wheel_mass_kg: float
+    wheel_inertia_kgm2: tuple[float, float, float]
+    wheel_attachments_m: tuple[tuple[float, float, float], ...]
+    """Wheel centres at full rebound, hull frame, one (x, y, z) per wheel."""
+    gravity_mps2: float
+    """g, acting along world -z."""
+    initial_position_m: tuple[float, float, float]
+    """World position of the hull CG."""
+    initial_pitch_deg: float
+    """Hull pitch, positive nose down."""
+    initial_speed_mps: float
+    """Forward speed of hull and wheels along the hull's x axis."""
+    initial_suspension_travel_m: float
+    """Δz of every wheel."""
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> BodiesConfig:
+        """The bodies of a validated parameter dict (``params.core``)."""
+        wheels = zip(p["vehicle.wheel_x_m"], p["vehicle.wheel_y_m"], p["vehicle.wheel_z_m"], strict=True)
+        return cls(hull_mass_kg=p["vehicle.hull_mass_kg"], hull_inertia_kgm2=tuple(p["vehicle.hull_inertia_kgm2"]),
+                   wheel_mass_kg=p["vehicle.wheel_mass_kg"], wheel_inertia_kgm2=tuple(p["vehicle.wheel_inertia_kgm2"]),
+                   wheel_attachments_m=tuple(wheels), gravity_mps2=p["sim.gravity_mps2"],
+                   initial_position_m=tuple(p["init.hull_position_m"]), initial_pitch_deg=p["init.hull_pitch_deg"],
+                   initial_speed_mps=p["init.speed_mps"], initial_suspension_travel_m=p["init.suspension_travel_m"])
+
+
 class VehicleBodies:
     """Hull plus ``n`` wheel assemblies (``n`` may be 0: a single free rigid body).
 
@@ -270,18 +303,16 @@ class VehicleBodies:
         self._rotation, self._rotation_of = np.eye(3), None
 
     @classmethod
-    def from_params(cls, p: Mapping[str, Any]) -> "VehicleBodies":
-        """Bodies and initial state from the validated parameter dict (``params.core``)."""
-        if not (len(p["vehicle.wheel_x_m"]) == len(p["vehicle.wheel_y_m"]) == len(p["vehicle.wheel_z_m"])):
-            raise ValueError("vehicle.wheel_x_m, vehicle.wheel_y_m and vehicle.wheel_z_m must have the same length")
-        att = np.column_stack([p["vehicle.wheel_x_m"], p["vehicle.wheel_y_m"], p["vehicle.wheel_z_m"]])
-        bodies = cls(p["vehicle.hull_mass_kg"], p["vehicle.hull_inertia_kgm2"], p["vehicle.wheel_mass_kg"],
-                     p["vehicle.wheel_inertia_kgm2"], att, gravity=(0.0, 0.0, -p["sim.gravity_mps2"]))
-        q = quat_about_axis(E_Y, np.radians(p["init.hull_pitch_deg"]))
+    def from_config(cls, config: BodiesConfig) -> VehicleBodies:
+        """Bodies and initial state of a :class:`BodiesConfig`."""
+        c = config
+        bodies = cls(c.hull_mass_kg, c.hull_inertia_kgm2, c.wheel_mass_kg, c.wheel_inertia_kgm2, c.wheel_attachments_m,
+                     gravity=(0.0, 0.0, -c.gravity_mps2))
+        q = quat_about_axis(E_Y, np.radians(c.initial_pitch_deg))
         R = quat_to_matrix(q)
         travel = np.zeros((bodies.n, 2))
-        travel[:, 1] = p["init.suspension_travel_m"]
-        bodies.set_state(p["init.hull_position_m"], q, R @ E_X * p["init.speed_mps"], np.zeros(3), travel)
+        travel[:, 1] = c.initial_suspension_travel_m
+        bodies.set_state(c.initial_position_m, q, R @ E_X * c.initial_speed_mps, np.zeros(3), travel)
         return bodies
 
     # ------------------------------------------------------------------ state access

@@ -1,18 +1,22 @@
 """Outcome evaluators: what a scenario reports in summary.json's ``outcome`` (pure Python, no ROS).
 
 An evaluator sees the decoded payloads (body states, vehicle telemetry, step-done statistics) of
-every step and says when the outcome is decided (the run may then stop early).
+every step and says when the outcome is decided (the run may then stop early). Each takes typed
+arguments; its ``from_params`` builds it from the validated parameters (:func:`make`).
 """
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import numpy as np
 
 from egress_msgs_py import telemetry as tm
 from egress_msgs_py.frames import pitch_of, quat_to_matrix
 from egress_msgs_py.payloads import BodyStates, Channels
+
+if TYPE_CHECKING:
+    from egress_vehicle.substrate import Substrate
 
 
 def keel_depth(water_z: float, keel_z: float, z_cg: np.ndarray, pitch: np.ndarray) -> np.ndarray:
@@ -27,8 +31,10 @@ def keel_depth(water_z: float, keel_z: float, z_cg: np.ndarray, pitch: np.ndarra
 class Outcome:
     """Base: decides nothing, reports nothing."""
 
-    def __init__(self, params: Mapping[str, Any]):
-        self.params = params
+    @classmethod
+    def from_params(cls, params: Mapping[str, Any]) -> Outcome:
+        """The evaluator for validated parameters."""
+        return cls()
 
     def update(self, t_s: float, states: BodyStates, tel: Channels, done: Channels) -> bool:
         """Take step data (body states, vehicle telemetry, step-done statistics); True once decided."""
@@ -47,17 +53,27 @@ class DropTest(Outcome):
 
     Reports the static wheel loads (tyre normal forces) with their sum against m g,
     and the tyre and suspension deflections at rest.
+
+    Args:
+        speed_limit_mps: the speed below which every body counts as at rest, m/s.
+        hold_s: how long they must stay at rest, s.
+        weight_N: the vehicle's weight m g, N.
     """
 
-    def __init__(self, params: Mapping[str, Any]):
-        super().__init__(params)
-        self.speed_limit = params["outcome.settle_speed_mps"]
-        self.hold = params["outcome.settle_time_s"]
-        n = len(params["vehicle.wheel_x_m"])
-        self.weight = params["sim.gravity_mps2"] * (params["vehicle.hull_mass_kg"] + n * params["vehicle.wheel_mass_kg"])
+    def __init__(self, speed_limit_mps: float, hold_s: float, weight_N: float):
+        self.speed_limit = speed_limit_mps
+        self.hold = hold_s
+        self.weight = weight_N
         self.rest_since: float | None = None
         self.last: tuple[float, BodyStates, Channels] | None = None
         self.max_speed = np.inf
+
+    @classmethod
+    def from_params(cls, params: Mapping[str, Any]) -> DropTest:
+        """``outcome.settle_*``; the weight of the hull and its ``vehicle.wheel_x_m`` wheels."""
+        n = len(params["vehicle.wheel_x_m"])
+        weight = params["sim.gravity_mps2"] * (params["vehicle.hull_mass_kg"] + n * params["vehicle.wheel_mass_kg"])
+        return cls(params["outcome.settle_speed_mps"], params["outcome.settle_time_s"], weight)
 
     def update(self, t_s: float, states: BodyStates, tel: Channels, done: Channels) -> bool:
         speeds = [np.linalg.norm(states.hull_velocity), *np.linalg.norm(states.wheel_velocity, axis=1)]
@@ -121,24 +137,26 @@ class RampClimb(Outcome):
     :meth:`phase` names the latest of them: "swimming" (in the water) or "approaching" before the
     first contact, then "wheels bearing", "climbing", "past inflection", "out of the water", and once
     decided "climbed" or "sliding back".
+
+    Args:
+        ramp: the ramp, the vehicle's contact with it (``egress_vehicle.substrate``).
+        hull_polygon: the hull's side profile, hull-frame (x, z) vertices, m (``HullShape.polygon``).
+        wheel_x_m: hull-frame x of each wheel centre, m.
+        wheel_radius_m: R_w, m.
+        slide_back_mps: the backward speed at which a climb has failed, m/s.
+        significant_mps: the paper criterion's forward speed, m/s.
     """
 
-    def __init__(self, params: Mapping[str, Any]):
-        super().__init__(params)
-        from egress_flow.hull_geometry import HullShape
-        from egress_vehicle.substrate import Substrate
-
-        self.ramp = r = Substrate.from_params(params)
-        self.slope_length = r.height / np.sin(r.angle_rad) if r.angle_rad else 0.0
-        self._cos = np.cos(r.angle_rad)
-        self.slide_back = params["outcome.slide_back_speed_mps"]
-        self.significant = params["outcome.significant_speed_mps"]
-        self.radius = params["vehicle.wheel_radius_m"]
-        wheel_x = np.asarray(params["vehicle.wheel_x_m"], dtype=float)
+    def __init__(self, ramp: Substrate, hull_polygon: np.ndarray, wheel_x_m: Sequence[float], wheel_radius_m: float,
+                 slide_back_mps: float, significant_mps: float):
+        self.ramp = ramp
+        self.slide_back = slide_back_mps
+        self.significant = significant_mps
+        self.radius = wheel_radius_m
+        wheel_x = np.asarray(wheel_x_m, dtype=float)
         self.n = wheel_x.size
         self.front = wheel_x == wheel_x.max()
-        profile = HullShape.from_params(params).polygon()
-        self.hull_profile = np.column_stack([profile[:, 0], np.zeros(len(profile)), profile[:, 1]])
+        self.hull_profile = np.column_stack([hull_polygon[:, 0], np.zeros(len(hull_polygon)), hull_polygon[:, 1]])
         self.climbed: bool | None = None
         self.t_s = 0.0
         self.max_extent = -np.inf
@@ -154,14 +172,16 @@ class RampClimb(Outcome):
         self.was_in_water = False
         self._phase = "approaching"
 
-    def extent(self, x: float) -> float:
-        """Distance past the foot along the ramp surface of a point at world x."""
-        r = self.ramp
-        if x <= r.foot_x or r.angle_rad == 0.0:
-            return x - r.foot_x
-        if x <= r.inflection_x:
-            return (x - r.foot_x) / self._cos
-        return self.slope_length + (x - r.inflection_x)
+    @classmethod
+    def from_params(cls, params: Mapping[str, Any]) -> RampClimb:
+        """``substrate.*``, ``hull.*``, the wheels' x and radius, ``outcome.slide_back_speed_mps`` and
+        ``outcome.significant_speed_mps``."""
+        from egress_flow.hull_geometry import HullShape
+        from egress_vehicle.substrate import Substrate
+
+        return cls(Substrate.from_params(params), HullShape.from_params(params).polygon(), params["vehicle.wheel_x_m"],
+                   params["vehicle.wheel_radius_m"], params["outcome.slide_back_speed_mps"],
+                   params["outcome.significant_speed_mps"])
 
     def phase(self) -> str:
         """The phase the climb is in (the class docstring lists them)."""
@@ -193,7 +213,7 @@ class RampClimb(Outcome):
         wheel_x = states.wheel_position[:, 0]
         front_x = float(wheel_x.max())
         speed = float(states.hull_velocity[0])
-        extent = self.extent(front_x)
+        extent = self.ramp.distance_along(front_x)
         if extent > self.max_extent:
             self.max_extent, self.max_extent_at, self.speed_at_max_extent = extent, t_s, speed
         self.min_speed = min(self.min_speed, speed)
@@ -244,7 +264,7 @@ class RampClimb(Outcome):
             "min_speed_mps": float(self.min_speed),
             "peak_wheel_slip": self.peak_slip,
             "ramp_angle_deg": float(np.degrees(self.ramp.angle_rad)),
-            "slope_length_m": float(self.slope_length),
+            "slope_length_m": float(self.ramp.slope_length),
             "phase": self._phase,
             **{f"{name}_at_s": None if t is None else round(t, 9) for name, t in self.at.items()},
             "max_extent_at_s": None if self.max_extent_at is None else round(self.max_extent_at, 9),
@@ -258,20 +278,34 @@ class Swim(Outcome):
 
     With a ramp ahead (``substrate.angle_deg`` > 0) the outcome is decided when the front wheels
     bear on it (first tyre normal force on a front wheel), the start of an egress.
+
+    Args:
+        water_z_m: world z of the still-water line, m.
+        keel_z_m: hull-frame z of the keel (negative), m.
+        average_s: the averaging window, s.
+        ramp_ahead: whether a ramp lies ahead.
+        wheel_x_m: hull-frame x of each wheel centre, m.
     """
 
-    def __init__(self, params: Mapping[str, Any]):
-        super().__init__(params)
-        from egress_flow.hull_geometry import HullShape
-
-        self.water_z = params["flow.domain.z0_m"] + params["flow.water_level"]
-        self.keel_z = HullShape.from_params(params).keel_z
-        self.window = params["outcome.average_s"]
-        self.ramp_ahead = params["substrate.angle_deg"] > 0.0
-        front = np.max(params["vehicle.wheel_x_m"])
-        self.front = np.isclose(params["vehicle.wheel_x_m"], front)
+    def __init__(self, water_z_m: float, keel_z_m: float, average_s: float, ramp_ahead: bool,
+                 wheel_x_m: Sequence[float]):
+        self.water_z = water_z_m
+        self.keel_z = keel_z_m
+        self.window = average_s
+        self.ramp_ahead = ramp_ahead
+        front = np.max(wheel_x_m)
+        self.front = np.isclose(wheel_x_m, front)
         self.samples: list[tuple[float, float, float, float, float]] = []
         self.contact_at: float | None = None
+
+    @classmethod
+    def from_params(cls, params: Mapping[str, Any]) -> Swim:
+        """The still-water line (``flow.domain.z0_m`` + ``flow.water_level``), the keel of ``hull.*``,
+        ``outcome.average_s``, a ramp ahead when ``substrate.angle_deg`` > 0, the wheels' x."""
+        from egress_flow.hull_geometry import HullShape
+
+        return cls(params["flow.domain.z0_m"] + params["flow.water_level"], HullShape.from_params(params).keel_z,
+                   params["outcome.average_s"], params["substrate.angle_deg"] > 0.0, params["vehicle.wheel_x_m"])
 
     def update(self, t_s: float, states: BodyStates, tel: Channels, done: Channels) -> bool:
         pitch = float(pitch_of(states.hull_quaternion))
@@ -309,4 +343,4 @@ def make(params: Mapping[str, Any]) -> Outcome:
     kind = params["outcome.kind"]
     if kind not in EVALUATORS:
         raise ValueError(f"outcome.kind '{kind}' has no evaluator yet; available: {', '.join(EVALUATORS)}")
-    return EVALUATORS[kind](params)
+    return EVALUATORS[kind].from_params(params)

@@ -32,6 +32,7 @@ Reference tyre ("tyre of record"), after Wong, *Theory of Ground Vehicles*,
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 import numpy as np
@@ -195,20 +196,50 @@ def derive_powertrain(vehicle_mass: float, gravity: float) -> dict[str, Any]:
     return {"powertrain.c_apf": [float(x) for x in c], "powertrain.apf_max_speed_mps": v_max}
 
 
-def derive(params: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """Every derived default, from the Table 1 and core values in ``params`` (schema defaults if None)."""
-    if params is None:
+@dataclass(frozen=True)
+class VehicleData:
+    """The Table 1 and core values the derivations start from, SI."""
+
+    n_wheels: int
+    """Number of wheels (the length of ``vehicle.wheel_x_m``)."""
+    hull_mass_kg: float
+    """Hull mass without the wheels."""
+    wheel_mass_kg: float
+    """Mass of one wheel assembly."""
+    wheel_radius_m: float
+    """Undeflected tyre radius R_w."""
+    section_height_m: float
+    """Tyre section height h."""
+    max_deflection_m: float
+    """δ_max."""
+    rebound_stroke_m: float
+    """Δz_r."""
+    jounce_stroke_m: float
+    """Δz_j."""
+    gravity_mps2: float
+    """g."""
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> VehicleData:
+        """The values of a validated parameter dict."""
+        return cls(n_wheels=len(p["vehicle.wheel_x_m"]), hull_mass_kg=p["vehicle.hull_mass_kg"],
+                   wheel_mass_kg=p["vehicle.wheel_mass_kg"], wheel_radius_m=p["vehicle.wheel_radius_m"],
+                   section_height_m=p["tire.section_height_m"], max_deflection_m=p["tire.max_deflection_m"],
+                   rebound_stroke_m=p["suspension.rebound_stroke_m"], jounce_stroke_m=p["suspension.jounce_stroke_m"],
+                   gravity_mps2=p["sim.gravity_mps2"])
+
+
+def derive(vehicle: VehicleData | None = None) -> dict[str, Any]:
+    """Every derived default, from the Table 1 and core values of ``vehicle`` (the schema defaults' if None)."""
+    if vehicle is None:
         from egress_msgs_py.params import SCHEMA
 
-        params = SCHEMA.defaults()
-    n = len(params["vehicle.wheel_x_m"])
-    g = params["sim.gravity_mps2"]
-    m_w = params["vehicle.wheel_mass_kg"]
-    m = params["vehicle.hull_mass_kg"] + n * m_w
-    out = derive_tire(params["vehicle.wheel_radius_m"], params["tire.section_height_m"],
-                      params["tire.max_deflection_m"], m / n, g)
-    out.update(derive_suspension(params["vehicle.hull_mass_kg"] / n, m_w, params["suspension.rebound_stroke_m"],
-                                 params["suspension.jounce_stroke_m"], g))
+        vehicle = VehicleData.from_params(SCHEMA.defaults())
+    v = vehicle
+    n, g, m_w = v.n_wheels, v.gravity_mps2, v.wheel_mass_kg
+    m = v.hull_mass_kg + n * m_w
+    out = derive_tire(v.wheel_radius_m, v.section_height_m, v.max_deflection_m, m / n, g)
+    out.update(derive_suspension(v.hull_mass_kg / n, m_w, v.rebound_stroke_m, v.jounce_stroke_m, g))
     out.update(derive_powertrain(m, g))
     return out
 

@@ -12,6 +12,7 @@ roll freely: no tractive force, spin ``ω = v_t / (R_w - d)``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 import numpy as np
@@ -22,17 +23,52 @@ from egress_msgs_py.payloads import BodyStates, VehicleLoads
 from .substrate import Substrate
 
 
-class LinearVehicle:
-    """The linear ride model for n wheels (parameters ``linear.*``, ``vehicle.*``, ``substrate.*``)."""
+@dataclass(frozen=True)
+class LinearConfig:
+    """The linear ride model's parameters (``linear.*``, ``vehicle.*``, ``substrate.*``), SI."""
 
-    def __init__(self, p: Mapping[str, Any]):
-        self.n = len(p["vehicle.wheel_x_m"])
-        self.radius = p["vehicle.wheel_radius_m"]
-        self.k_s, self.c_s = p["linear.suspension_k_Npm"], p["linear.suspension_c_Nspm"]
-        self.k_h, self.c_h = p["linear.horizontal_k_Npm"], p["linear.horizontal_c_Nspm"]
-        self.k_t, self.c_t = p["linear.tire_k_Npm"], p["linear.tire_c_Nspm"]
-        self.substrate = Substrate.from_params(p)
-        self._initial_speed = p["init.speed_mps"]
+    n_wheels: int
+    """Number of wheels (the length of ``vehicle.wheel_x_m``)."""
+    wheel_radius_m: float
+    """R_w."""
+    suspension_k_Npm: float
+    """Vertical suspension spring rate k_s."""
+    suspension_c_Nspm: float
+    """Vertical suspension damping c_s."""
+    horizontal_k_Npm: float
+    """Longitudinal spring rate k_h."""
+    horizontal_c_Nspm: float
+    """Longitudinal damping c_h."""
+    tire_k_Npm: float
+    """Tyre stiffness k_t."""
+    tire_c_Nspm: float
+    """Tyre damping c_t."""
+    substrate: Substrate
+    initial_speed_mps: float
+    """Initial forward speed, for the initial spin rates."""
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> LinearConfig:
+        """The model of a validated parameter dict."""
+        return cls(n_wheels=len(p["vehicle.wheel_x_m"]), wheel_radius_m=p["vehicle.wheel_radius_m"],
+                   suspension_k_Npm=p["linear.suspension_k_Npm"], suspension_c_Nspm=p["linear.suspension_c_Nspm"],
+                   horizontal_k_Npm=p["linear.horizontal_k_Npm"], horizontal_c_Nspm=p["linear.horizontal_c_Nspm"],
+                   tire_k_Npm=p["linear.tire_k_Npm"], tire_c_Nspm=p["linear.tire_c_Nspm"],
+                   substrate=Substrate.from_params(p), initial_speed_mps=p["init.speed_mps"])
+
+
+class LinearVehicle:
+    """The linear ride model for n wheels."""
+
+    def __init__(self, config: LinearConfig):
+        c = config
+        self.n = c.n_wheels
+        self.radius = c.wheel_radius_m
+        self.k_s, self.c_s = c.suspension_k_Npm, c.suspension_c_Nspm
+        self.k_h, self.c_h = c.horizontal_k_Npm, c.horizontal_c_Nspm
+        self.k_t, self.c_t = c.tire_k_Npm, c.tire_c_Nspm
+        self.substrate = c.substrate
+        self._initial_speed = c.initial_speed_mps
 
     def initial_spin_rates(self) -> np.ndarray:
         """Free rolling at the initial speed."""

@@ -14,16 +14,16 @@ from egress_msgs_py import codec, qos, topics
 from egress_msgs_py.payloads import BodyStates, Channels
 from egress_msgs_py.ros_node import ContractNode, run_node
 
-from .linear_vehicle import LinearVehicle
+from .linear_vehicle import LinearConfig, LinearVehicle
 
 
 def make_model(p: Mapping[str, Any]):
-    """The vehicle model the parameters choose (``vehicle.model``)."""
+    """The vehicle model the parameters choose (``vehicle.model``), its config built from them."""
     if p["vehicle.model"] == "wong":
-        from .wong_vehicle import WongVehicle
+        from .wong_vehicle import WongConfig, WongVehicle
 
-        return WongVehicle(p)
-    return LinearVehicle(p)
+        return WongVehicle(WongConfig.from_params(p))
+    return LinearVehicle(LinearConfig.from_params(p))
 
 
 class VehicleNode(ContractNode):

@@ -33,7 +33,7 @@ with the summed inertia and torques.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
@@ -57,30 +57,73 @@ class SpinUpdate:
     """Total available torque T_AP, N m."""
 
 
+@dataclass(frozen=True)
+class PowertrainConfig:
+    """The section-3.6 powertrain's parameters (``powertrain.*``, ``vehicle.wheel_radius_m``,
+    ``vehicle.wheel_spin_inertia_kgm2``, ``tire.slip_speed_floor_mps``), SI.
+
+    Raises:
+        ValueError: a slip rule not in :data:`RULES`.
+    """
+
+    c_apf: tuple[float, ...]
+    """Tractive-effort fit C_APF(v_eq), N/(m/s)^j, c_0 first."""
+    apf_max_speed_mps: float
+    """v_max, the end of the fit's range."""
+    torque_scale: float
+    """Factor on the available torque."""
+    torque_ratio_limit: float
+    """Largest share of the available torque one wheel may take."""
+    omega_lim_rpm: float
+    """ω_lim, rev/min."""
+    target_slip: float
+    """i_tar."""
+    slip_rule: str
+    """Reading of the target-slip rule, one of :data:`RULES`."""
+    wheel_radius_m: float
+    """R_w."""
+    wheel_spin_inertia_kgm2: float
+    """I_w,r."""
+    slip_speed_floor_mps: float
+    """The tyre's slip speed floor v_0."""
+
+    def __post_init__(self) -> None:
+        if self.slip_rule not in RULES:
+            raise ValueError(f"powertrain.slip_rule {self.slip_rule!r} is not allowed: expected one of {', '.join(RULES)}")
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> PowertrainConfig:
+        """The powertrain of a validated parameter dict."""
+        return cls(c_apf=tuple(p["powertrain.c_apf"]), apf_max_speed_mps=p["powertrain.apf_max_speed_mps"],
+                   torque_scale=p["powertrain.torque_scale"], torque_ratio_limit=p["powertrain.torque_ratio_limit"],
+                   omega_lim_rpm=p["powertrain.omega_lim_rpm"], target_slip=p["powertrain.target_slip"],
+                   slip_rule=p["powertrain.slip_rule"], wheel_radius_m=p["vehicle.wheel_radius_m"],
+                   wheel_spin_inertia_kgm2=p["vehicle.wheel_spin_inertia_kgm2"],
+                   slip_speed_floor_mps=p["tire.slip_speed_floor_mps"])
+
+
 class Powertrain:
     """Section-3.6 powertrain of one vehicle.
 
     Args:
-        p: validated parameter dict (``powertrain.*``, ``vehicle.wheel_radius_m``,
-            ``vehicle.wheel_spin_inertia_kgm2``, ``tire.slip_speed_floor_mps``).
+        config: the powertrain's parameters.
         n_wheels: number of wheels.
         delta_eq: equilibrium tyre deflection δ_eq, m.
     """
 
-    def __init__(self, p: Mapping, n_wheels: int, delta_eq: float):
+    def __init__(self, config: PowertrainConfig, n_wheels: int, delta_eq: float):
+        c = config
         self.n = n_wheels
-        self.c_apf = np.asarray(p["powertrain.c_apf"], dtype=float)
-        self.v_max = p["powertrain.apf_max_speed_mps"]
-        self.scale = p["powertrain.torque_scale"]
-        self.ratio_limit = p["powertrain.torque_ratio_limit"]
-        self.omega_lim = p["powertrain.omega_lim_rpm"] * RPM
-        self.target_slip = p["powertrain.target_slip"]
-        self.rule = p["powertrain.slip_rule"]
-        if self.rule not in RULES:
-            raise ValueError(f"powertrain.slip_rule {self.rule!r} is not allowed: expected one of {', '.join(RULES)}")
-        self.radius = p["vehicle.wheel_radius_m"]
-        self.inertia = p["vehicle.wheel_spin_inertia_kgm2"]
-        self.speed_floor = p["tire.slip_speed_floor_mps"]
+        self.c_apf = np.asarray(c.c_apf, dtype=float)
+        self.v_max = c.apf_max_speed_mps
+        self.scale = c.torque_scale
+        self.ratio_limit = c.torque_ratio_limit
+        self.omega_lim = c.omega_lim_rpm * RPM
+        self.target_slip = c.target_slip
+        self.rule = c.slip_rule
+        self.radius = c.wheel_radius_m
+        self.inertia = c.wheel_spin_inertia_kgm2
+        self.speed_floor = c.slip_speed_floor_mps
         self.rolling_radius = self.radius - delta_eq
 
     def available_torque(self, v_eq: Array) -> Array:

@@ -15,6 +15,9 @@ threshold; it is applied in both cases, since a disc in air gives no thrust.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Any, Mapping
+
 import numpy as np
 
 Array = np.ndarray
@@ -35,3 +38,28 @@ def propeller_commands(any_contact: bool, speed: float, water_fraction: Array, w
     target = substrate_target if any_contact else water_target
     on = (speed < target) & (np.asarray(water_fraction, dtype=float) >= submergence_min)
     return on.astype(float), np.where(on, rpm, 0.0)
+
+
+@dataclass(frozen=True)
+class PropellerControl:
+    """The control's targets and set speed (``control.*``, ``propeller.speed_rpm``)."""
+
+    water_target_mps: float
+    """Objective speed in water."""
+    substrate_target_mps: float
+    """Objective speed on the substrate."""
+    submergence_min: float
+    """Water fraction from which a disc counts as below the free surface."""
+    rpm: float
+    """Rotational speed of a running propeller, rev/min."""
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> PropellerControl:
+        """The control of a validated parameter dict."""
+        return cls(water_target_mps=p["control.water_speed_mps"], substrate_target_mps=p["control.substrate_speed_mps"],
+                   submergence_min=p["control.prop_submergence_min"], rpm=p["propeller.speed_rpm"])
+
+    def commands(self, any_contact: bool, speed: float, water_fraction: Array) -> tuple[Array, Array]:
+        """:func:`propeller_commands` with these targets."""
+        return propeller_commands(any_contact, speed, water_fraction, self.water_target_mps,
+                                  self.substrate_target_mps, self.submergence_min, self.rpm)

@@ -13,7 +13,7 @@ integrate the stiff couplings implicitly (section 4.5).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Mapping
+from typing import Any, Mapping
 
 import numpy as np
 
@@ -120,24 +120,58 @@ class SuspensionLoads:
     damping: Array
 
 
+@dataclass(frozen=True)
+class SuspensionConfig:
+    """The section-3.4 suspension's parameters (``suspension.*``, ``vehicle.wheel_mass_kg``), SI."""
+
+    wheel_mass_kg: float
+    """m_w, the mass the limiters' and the horizontal spring's damping ratios refer to."""
+    rebound_stroke_m: float
+    """Δz_r (equilibrium travel)."""
+    jounce_stroke_m: float
+    """Δz_j."""
+    c_fcyl: tuple[float, ...]
+    """Cylinder spring force F(z), N/m^i, c_0 first."""
+    c_betacyl: tuple[float, ...]
+    """Cylinder damping rate β(Δw), N s/m^(i+1), c_0 first."""
+    k_rl: float
+    """Rebound limiter stiffness, N/m."""
+    zeta_rl: float
+    """Rebound limiter damping ratio."""
+    k_jl: float
+    """Jounce limiter stiffness, N/m."""
+    zeta_jl: float
+    """Jounce limiter damping ratio."""
+    k_hor: float
+    """Horizontal stiffness, N/m."""
+    zeta_hor: float
+    """Horizontal damping ratio."""
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> SuspensionConfig:
+        """The suspension of a validated parameter dict."""
+        return cls(wheel_mass_kg=p["vehicle.wheel_mass_kg"], rebound_stroke_m=p["suspension.rebound_stroke_m"],
+                   jounce_stroke_m=p["suspension.jounce_stroke_m"], c_fcyl=tuple(p["suspension.c_fcyl"]),
+                   c_betacyl=tuple(p["suspension.c_betacyl"]), k_rl=p["suspension.k_rl"],
+                   zeta_rl=p["suspension.zeta_rl"], k_jl=p["suspension.k_jl"], zeta_jl=p["suspension.zeta_jl"],
+                   k_hor=p["suspension.k_hor"], zeta_hor=p["suspension.zeta_hor"])
+
+
 class Suspension:
-    """The section-3.4 suspension, identical at every wheel (assumption 7 with one parameter set).
+    """The section-3.4 suspension, identical at every wheel (assumption 7 with one parameter set)."""
 
-    Args:
-        p: validated parameter dict (``suspension.*`` and ``vehicle.wheel_mass_kg``).
-    """
-
-    def __init__(self, p: Mapping):
-        m_w = p["vehicle.wheel_mass_kg"]
-        self.full_travel = p["suspension.rebound_stroke_m"] + p["suspension.jounce_stroke_m"]
-        self.c_fcyl = np.asarray(p["suspension.c_fcyl"], dtype=float)
-        self.c_betacyl = np.asarray(p["suspension.c_betacyl"], dtype=float)
+    def __init__(self, config: SuspensionConfig):
+        c = config
+        m_w = c.wheel_mass_kg
+        self.full_travel = c.rebound_stroke_m + c.jounce_stroke_m
+        self.c_fcyl = np.asarray(c.c_fcyl, dtype=float)
+        self.c_betacyl = np.asarray(c.c_betacyl, dtype=float)
         self.dc_fcyl = np.polynomial.polynomial.polyder(self.c_fcyl)
         self.dc_betacyl = np.polynomial.polynomial.polyder(self.c_betacyl)
-        self.k_rl, self.k_jl, self.k_hor = p["suspension.k_rl"], p["suspension.k_jl"], p["suspension.k_hor"]
-        self.beta_rl = limiter_damping_rate(p["suspension.zeta_rl"], m_w, self.k_rl)
-        self.beta_jl = limiter_damping_rate(p["suspension.zeta_jl"], m_w, self.k_jl)
-        self.beta_hor = limiter_damping_rate(p["suspension.zeta_hor"], m_w, self.k_hor)
+        self.k_rl, self.k_jl, self.k_hor = c.k_rl, c.k_jl, c.k_hor
+        self.beta_rl = limiter_damping_rate(c.zeta_rl, m_w, self.k_rl)
+        self.beta_jl = limiter_damping_rate(c.zeta_jl, m_w, self.k_jl)
+        self.beta_hor = limiter_damping_rate(c.zeta_hor, m_w, self.k_hor)
 
     def vertical(self, dz: Array, dw: Array) -> tuple[Array, Array, Array]:
         """F_SV, the sum of the six vertical terms, with its rates (-dF/dΔz, -dF/dΔw)."""

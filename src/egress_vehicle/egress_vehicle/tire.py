@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
@@ -385,12 +385,66 @@ class TireState:
     traction: TractionCurve
 
 
+@dataclass(frozen=True)
+class TireConfig:
+    """The section-3.5 tyre's parameters (``tire.*``, ``substrate.mu_*``, ``vehicle.wheel_radius_m``,
+    ``sim.gravity_mps2``), SI. The fits' coefficients are c_0 first, for δ in m and p_inf in Pa."""
+
+    radius_m: float
+    """Undeflected radius R_w."""
+    gravity_mps2: float
+    """g."""
+    section_height_m: float
+    """Section height h."""
+    k_t: float
+    """Tread longitudinal stiffness k_t, N/m²."""
+    k_e: float
+    """Motion-resistance exponent k_e (7 radial, 15 bias ply)."""
+    max_deflection_m: float
+    """δ_max."""
+    c_pi: tuple[float, ...]
+    """p_inf(m/8), Pa/kg^i."""
+    c_kn: tuple[float, ...]
+    """k_N(p_inf), N/(m Pa^i)."""
+    c_ml: tuple[float, ...]
+    """m_L(δ, p_inf), 12 coefficients row-major (δ^1..3, p^0..3)."""
+    c_lt: tuple[float, ...]
+    """Contact-length factor, 1/m^i."""
+    c_b: tuple[float, ...]
+    """Width b_ti(δ), m/m^i."""
+    c_thetac: tuple[float, ...]
+    """Half-angle factor, 1/m^i."""
+    c_a0: float
+    """Footprint area A_fp = c_A0 δ^c_A1, m^(2 - c_A1)."""
+    c_a1: float
+    """Footprint area exponent."""
+    mu_p: float
+    """Peak coefficient of adhesion."""
+    mu_s: float
+    """Sliding coefficient of adhesion."""
+    mu_l: float
+    """Limiting (ceiling) coefficient of adhesion."""
+    slip_speed_floor_mps: float
+    """v_0 of :func:`slip`."""
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> TireConfig:
+        """The tyre of a validated parameter dict."""
+        return cls(
+            radius_m=p["vehicle.wheel_radius_m"], gravity_mps2=p["sim.gravity_mps2"],
+            section_height_m=p["tire.section_height_m"], k_t=p["tire.k_t"], k_e=p["tire.k_e"],
+            max_deflection_m=p["tire.max_deflection_m"], c_pi=tuple(p["tire.c_pi"]), c_kn=tuple(p["tire.c_kn"]),
+            c_ml=tuple(p["tire.c_ml"]), c_lt=tuple(p["tire.c_lt"]), c_b=tuple(p["tire.c_b"]),
+            c_thetac=tuple(p["tire.c_thetac"]), c_a0=p["tire.c_a0"], c_a1=p["tire.c_a1"],
+            mu_p=p["substrate.mu_p"], mu_s=p["substrate.mu_s"], mu_l=p["substrate.mu_l"],
+            slip_speed_floor_mps=p["tire.slip_speed_floor_mps"])
+
+
 class Tire:
     """The section-3.5 tyre of one vehicle, its run constants set up as section 4.4 items 1-3 say.
 
     Args:
-        p: the validated parameter dict (``tire.*``, ``substrate.mu_*``, ``vehicle.wheel_radius_m``,
-            ``sim.gravity_mps2``).
+        config: the tyre's parameters.
         vehicle_mass: total vehicle mass m, kg.
         n_wheels: number of wheels sharing it at rest (8 in the paper).
 
@@ -398,22 +452,23 @@ class Tire:
         ValueError: p_inf or k_N is not positive for this load.
     """
 
-    def __init__(self, p: dict, vehicle_mass: float, n_wheels: int):
-        self.radius = p["vehicle.wheel_radius_m"]
-        self.gravity = p["sim.gravity_mps2"]
-        self.h = p["tire.section_height_m"]
-        self.k_t = p["tire.k_t"]
-        self.k_e = p["tire.k_e"]
-        self.max_deflection = p["tire.max_deflection_m"]
-        self.c_ml = np.asarray(p["tire.c_ml"], dtype=float)
-        self.c_lt = np.asarray(p["tire.c_lt"], dtype=float)
-        self.c_b = np.asarray(p["tire.c_b"], dtype=float)
-        self.c_thetac = np.asarray(p["tire.c_thetac"], dtype=float)
-        self.c_a0, self.c_a1 = p["tire.c_a0"], p["tire.c_a1"]
-        self.mu_p, self.mu_s, self.mu_l = p["substrate.mu_p"], p["substrate.mu_s"], p["substrate.mu_l"]
-        self.speed_floor = p["tire.slip_speed_floor_mps"]
-        self.p_inf = inflation_pressure(vehicle_mass / n_wheels, p["tire.c_pi"])
-        self.k_n = normal_rate(self.p_inf, p["tire.c_kn"])
+    def __init__(self, config: TireConfig, vehicle_mass: float, n_wheels: int):
+        c = config
+        self.radius = c.radius_m
+        self.gravity = c.gravity_mps2
+        self.h = c.section_height_m
+        self.k_t = c.k_t
+        self.k_e = c.k_e
+        self.max_deflection = c.max_deflection_m
+        self.c_ml = np.asarray(c.c_ml, dtype=float)
+        self.c_lt = np.asarray(c.c_lt, dtype=float)
+        self.c_b = np.asarray(c.c_b, dtype=float)
+        self.c_thetac = np.asarray(c.c_thetac, dtype=float)
+        self.c_a0, self.c_a1 = c.c_a0, c.c_a1
+        self.mu_p, self.mu_s, self.mu_l = c.mu_p, c.mu_s, c.mu_l
+        self.speed_floor = c.slip_speed_floor_mps
+        self.p_inf = inflation_pressure(vehicle_mass / n_wheels, c.c_pi)
+        self.k_n = normal_rate(self.p_inf, c.c_kn)
         self.delta_eq = equilibrium_deflection(vehicle_mass, n_wheels, self.gravity, self.k_n)
         self.a_ml = mass_load_coefficients(self.p_inf, self.c_ml)
 

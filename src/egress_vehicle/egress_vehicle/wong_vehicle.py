@@ -32,6 +32,7 @@ the wheel agree.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 import numpy as np
@@ -40,45 +41,79 @@ from egress_msgs_py import telemetry as tm
 from egress_msgs_py.frames import quat_to_matrix
 from egress_msgs_py.payloads import BodyStates, VehicleLoads
 
-from .powertrain import Powertrain
-from .propeller_control import propeller_commands
+from .powertrain import Powertrain, PowertrainConfig
+from .propeller_control import PropellerControl
 from .substrate import Substrate
-from .suspension import Suspension
-from .tire import Tire
+from .suspension import Suspension, SuspensionConfig
+from .tire import Tire, TireConfig
+
+
+@dataclass(frozen=True)
+class WongConfig:
+    """Everything the egress paper's vehicle solver takes from the validated parameters, SI."""
+
+    n_wheels: int
+    """Number of wheels (the length of ``vehicle.wheel_x_m``)."""
+    hull_mass_kg: float
+    """Hull mass without the wheels."""
+    wheel_mass_kg: float
+    """Mass of one wheel assembly."""
+    substrate: Substrate
+    tire: TireConfig
+    suspension: SuspensionConfig
+    powertrain: PowertrainConfig
+    control: PropellerControl
+    tire_damping_ratio: float
+    """ζ of the tyre's normal damping, 2 ζ sqrt(m_w k_N)."""
+    slip_from_wheels: bool
+    """The slip speed u is each wheel centre's velocity (``tire.slip_speed_source: wheel``), else the hull's."""
+    dt_s: float
+    """The coupling step."""
+    water_density_kgpm3: float
+    """ρ of the virtual buoyancy."""
+    missing_volume_m3: float
+    """The removed suspension volume V of the virtual buoyancy."""
+    initial_speed_mps: float
+    """Initial forward speed, for the initial spin rates."""
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> WongConfig:
+        """The vehicle of a validated parameter dict (the vehicle node's rows of the schema)."""
+        return cls(n_wheels=len(p["vehicle.wheel_x_m"]), hull_mass_kg=p["vehicle.hull_mass_kg"],
+                   wheel_mass_kg=p["vehicle.wheel_mass_kg"], substrate=Substrate.from_params(p),
+                   tire=TireConfig.from_params(p), suspension=SuspensionConfig.from_params(p),
+                   powertrain=PowertrainConfig.from_params(p), control=PropellerControl.from_params(p),
+                   tire_damping_ratio=p["tire.damping_ratio"], slip_from_wheels=p["tire.slip_speed_source"] == "wheel",
+                   dt_s=p["sim.dt_s"], water_density_kgpm3=p["flow.water.density"],
+                   missing_volume_m3=p["vehicle.missing_volume_m3"], initial_speed_mps=p["init.speed_mps"])
 
 
 class WongVehicle:
     """The vehicle solver of the egress paper for n wheels.
 
-    Args:
-        params: the full validated parameter dict (``SCHEMA.validate(...)``, flat dotted names).
-
     Raises:
-        ValueError: inconsistent wheel layout or a tyre fit that gives no positive pressure or rate.
+        ValueError: a tyre fit that gives no positive pressure or rate, or a coupling step at which the
+            slip from the wheels' speed is unstable.
     """
 
-    def __init__(self, params: Mapping[str, Any]):
-        p = params
-        self.n = len(p["vehicle.wheel_x_m"])
-        if not (self.n == len(p["vehicle.wheel_y_m"]) == len(p["vehicle.wheel_z_m"])):
-            raise ValueError("vehicle.wheel_x_m, vehicle.wheel_y_m and vehicle.wheel_z_m must have the same length")
-        self.mass = p["vehicle.hull_mass_kg"] + self.n * p["vehicle.wheel_mass_kg"]
-        self.radius = p["vehicle.wheel_radius_m"]
-        self.gravity = p["sim.gravity_mps2"]
-        self.wheel_mass = p["vehicle.wheel_mass_kg"]
-        self.substrate = Substrate.from_params(p)
-        self.tire = Tire(p, self.mass, self.n)
-        self.suspension = Suspension(p)
-        self.powertrain = Powertrain(p, self.n, self.tire.delta_eq)
-        self.tire_zeta = p["tire.damping_ratio"]
-        self.slip_from_wheels = p["tire.slip_speed_source"] == "wheel"
+    def __init__(self, config: WongConfig):
+        c = config
+        self.n = c.n_wheels
+        self.mass = c.hull_mass_kg + self.n * c.wheel_mass_kg
+        self.radius = c.tire.radius_m
+        self.gravity = c.tire.gravity_mps2
+        self.wheel_mass = c.wheel_mass_kg
+        self.substrate = c.substrate
+        self.tire = Tire(c.tire, self.mass, self.n)
+        self.suspension = Suspension(c.suspension)
+        self.powertrain = Powertrain(c.powertrain, self.n, self.tire.delta_eq)
+        self.tire_zeta = c.tire_damping_ratio
+        self.slip_from_wheels = c.slip_from_wheels
         if self.slip_from_wheels:
-            self._check_wheel_slip_step(p["sim.dt_s"])
-        self.buoyancy = p["flow.water.density"] * self.gravity * p["vehicle.missing_volume_m3"]
-        self.control = dict(water_target=p["control.water_speed_mps"],
-                            substrate_target=p["control.substrate_speed_mps"],
-                            submergence_min=p["control.prop_submergence_min"], rpm=p["propeller.speed_rpm"])
-        self._initial_speed = p["init.speed_mps"]
+            self._check_wheel_slip_step(c.dt_s)
+        self.buoyancy = c.water_density_kgpm3 * self.gravity * c.missing_volume_m3
+        self.control = c.control
+        self._initial_speed = c.initial_speed_mps
         self.omega = self.initial_spin_rates()
 
     def _check_wheel_slip_step(self, dt: float) -> None:
@@ -156,8 +191,7 @@ class WongVehicle:
         susp = self.suspension.loads(states.suspension_travel, states.suspension_rate)
         hull_torque = -float(spin.torque.sum()) * rot[:, 1]
         speed = float(np.dot(states.hull_velocity, rot[:, 0]))
-        prop_on, prop_rpm = propeller_commands(bool(c.in_contact.any()), speed, states.prop_water_fraction,
-                                               **self.control)
+        prop_on, prop_rpm = self.control.commands(bool(c.in_contact.any()), speed, states.prop_water_fraction)
         loads = VehicleLoads(
             stamp_ns=states.stamp_ns, step=states.step,
             wheel_force=wheel_force,

@@ -7,7 +7,7 @@ import pytest
 
 from egress_flow import divergence as dv
 from egress_flow.propeller import OpenWater
-from egress_flow.rigid_body import VehicleBodies
+from egress_flow.rigid_body import BodiesConfig, VehicleBodies
 from egress_msgs_py.params import SCHEMA
 from egress_msgs_py.payloads import VehicleLoads
 
@@ -120,7 +120,7 @@ def test_bounds_from_the_scenario():
 
 def test_the_flow_node_quantities_name_the_wheel_and_the_component():
     p = SCHEMA.validate({})
-    bodies = VehicleBodies.from_params(p)
+    bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
     n = bodies.n
 
     def loads(**given) -> VehicleLoads:

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from egress_flow.rigid_body import VehicleBodies, quat_about_axis
+from egress_flow.rigid_body import BodiesConfig, VehicleBodies, quat_about_axis
 from egress_flow.water import Water
 from egress_msgs_py.params import SCHEMA, read_scenario
 
@@ -20,7 +20,7 @@ def afloat():
     values = read_scenario(SWIM)
     values.update({"flow.window_steps": WINDOW, "init.speed_mps": 0.0})
     p = SCHEMA.validate(values)
-    bodies = VehicleBodies.from_params(p)
+    bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
     return p, bodies, Water(p, bodies)
 
 
@@ -83,7 +83,7 @@ def test_shaft_torques_react_on_the_hull_about_its_x_axis(hands, sense):
     values = read_scenario(SWIM)
     values.update({"propeller.rotation": hands, "init.speed_mps": 0.0, "init.hull_pitch_deg": -3.0})
     p = SCHEMA.validate(values)
-    bodies = VehicleBodies.from_params(p)
+    bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
     water = Water(p, bodies)
     rpm = p["propeller.speed_rpm"]
     out = water.advance(bodies, np.ones(2), np.full(2, rpm))

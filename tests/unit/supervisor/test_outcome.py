@@ -126,8 +126,9 @@ def test_in_water_from_the_wheel_circles_and_the_hull_profile():
     stern end of the keel (-2.4, -1.1) in the hull frame: world x_c - 2.4 cos 25 + 1.1 sin 25 =
     x_c - 1.7103, z_c - 2.4 sin 25 - 1.1 cos 25 = z_c - 2.0112, where the surface interpolated between
     the rear (-2.4 m) and second (-0.8 m) axles is 0.1 + 0.2 (2.4 - 1.7103) / 1.6 = 0.1862 m."""
-    ev = outcome.make(SCHEMA.validate(WET))
-    wheel_x = np.array(ev.params["vehicle.wheel_x_m"])
+    p = SCHEMA.validate(WET)
+    ev = outcome.make(p)
+    wheel_x = np.array(p["vehicle.wheel_x_m"])
     n = wheel_x.size
     th = np.radians(25.0)
 

@@ -10,11 +10,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from egress_flow.rigid_body import VehicleBodies
+from egress_flow.rigid_body import BodiesConfig, VehicleBodies
 from egress_msgs_py import telemetry as tm
 from egress_msgs_py.params import SCHEMA
-from egress_vehicle.powertrain import Powertrain, SpinUpdate
-from egress_vehicle.wong_vehicle import WongVehicle
+from egress_vehicle.powertrain import Powertrain, PowertrainConfig, SpinUpdate
+from egress_vehicle.wong_vehicle import WongConfig, WongVehicle
 
 G = 9.81
 M = 30000.0
@@ -41,11 +41,11 @@ def _pitch_up_deg(q: np.ndarray) -> float:
 
 def _simulate(overrides: dict, t_end: float, locked: bool = False, stop=None):
     p = SCHEMA.validate({"vehicle.model": "wong", **overrides})
-    veh = WongVehicle(p)
+    veh = WongVehicle(WongConfig.from_params(p))
     if locked:
-        veh.powertrain = LockedBrakes(p, veh.n, veh.tire.delta_eq)
+        veh.powertrain = LockedBrakes(PowertrainConfig.from_params(p), veh.n, veh.tire.delta_eq)
         veh.omega[:] = 0.0
-    bodies = VehicleBodies.from_params(p)
+    bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
     pitch_rate = []
     for k in range(int(round(t_end / DT))):
         states = bodies.body_states(int(k * DT * 1e9), k)
@@ -73,9 +73,9 @@ def test_at_rest_on_flat_ground_settles_at_the_designed_equilibrium():
     overrides = {"substrate.angle_deg": 0.0, "init.speed_mps": 0.0, "powertrain.torque_scale": 0.0,
                  "init.hull_position_m": [0.0, 0.0, CG_HEIGHT + 0.01]}   # dropped from 1 cm above equilibrium
     p = SCHEMA.validate({"vehicle.model": "wong", **overrides})
-    veh = WongVehicle(p)
+    veh = WongVehicle(WongConfig.from_params(p))
     veh.omega[:] = 0.0
-    bodies = VehicleBodies.from_params(p)
+    bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
     for k in range(1500):
         loads, tel = veh.step(bodies.body_states(k, k), DT)
         bodies.step(DT, loads)
@@ -219,7 +219,7 @@ def test_tyre_forces_do_not_depend_on_the_step_size():
     results = []
     for dt in (0.004, 0.002):
         p = SCHEMA.validate({"vehicle.model": "wong", **_on_slope(15.0), "sim.dt_s": dt})
-        veh, bodies = WongVehicle(p), VehicleBodies.from_params(p)
+        veh, bodies = WongVehicle(WongConfig.from_params(p)), VehicleBodies.from_config(BodiesConfig.from_params(p))
         for k in range(int(round(2.0 / dt))):
             loads, tel = veh.step(bodies.body_states(k, k), dt)
             bodies.step(dt, loads)

@@ -8,8 +8,8 @@ import pytest
 from egress_msgs_py import telemetry as tm
 from egress_msgs_py.params import SCHEMA
 from egress_vehicle.derived_defaults import tractive_effort
-from egress_vehicle.powertrain import RPM, Powertrain
-from egress_vehicle.wong_vehicle import WongVehicle
+from egress_vehicle.powertrain import RPM, Powertrain, PowertrainConfig
+from egress_vehicle.wong_vehicle import WongConfig, WongVehicle
 
 P = SCHEMA.defaults()
 C = P["powertrain.c_apf"]
@@ -18,12 +18,12 @@ D_EQ = 0.2 * 0.33575
 
 
 def test_available_torque_by_hand_with_the_fit_range_clip():
-    pt = Powertrain(P, 8, D_EQ)
+    pt = Powertrain(PowertrainConfig.from_params(P), 8, D_EQ)
     t = pt.available_torque(np.array([2.0, 7.0, -1.0]))
     f2 = C[0] + 2 * C[1] + 4 * C[2] + 8 * C[3]
     f6 = C[0] + 6 * C[1] + 36 * C[2] + 216 * C[3]
     np.testing.assert_allclose(t, np.array([f2, f6, C[0]]) / 8 * (R - D_EQ), rtol=1e-12)
-    half = Powertrain({**P, "powertrain.torque_scale": 0.5}, 8, D_EQ)
+    half = Powertrain(PowertrainConfig.from_params({**P, "powertrain.torque_scale": 0.5}), 8, D_EQ)
     np.testing.assert_allclose(half.available_torque(np.array([2.0])), 0.5 * t[:1], rtol=1e-12)
 
 
@@ -41,14 +41,15 @@ def test_tractive_effort_fit_against_its_reference():
 def test_total_available_torque_sums_eight_wheels(flat_params, level):
     """Errata: T_AP = Σ over the n = 8 wheels (the printed Σ_{i=0}^{8} has nine terms)."""
     p = flat_params()
-    veh = WongVehicle(p)
+    veh = WongVehicle(WongConfig.from_params(p))
     _, tel = veh.step(level(p, 2.0), 0.002)
-    per_wheel = Powertrain(p, 8, veh.tire.delta_eq).available_torque(veh.initial_spin_rates() * (R - D_EQ))
+    powertrain = Powertrain(PowertrainConfig.from_params(p), 8, veh.tire.delta_eq)
+    per_wheel = powertrain.available_torque(veh.initial_spin_rates() * (R - D_EQ))
     assert tel[tm.AVAILABLE_TORQUE][0] == pytest.approx(8 * per_wheel[0], rel=1e-9)
 
 
 def _spin(p, level, speed, omega0, steps, **state_kw):
-    veh = WongVehicle(p)
+    veh = WongVehicle(WongConfig.from_params(p))
     veh.omega = np.full(8, omega0, dtype=float)
     states = level(p, speed, **state_kw)
     for _ in range(steps):
@@ -60,7 +61,7 @@ def test_locked_wheels_share_one_spin_rate_with_torque_as_required(flat_params, 
     p = flat_params()
     states = level(p, 2.0)
     states.wheel_position[::2, 2] -= 0.02   # left wheels deflect more: larger load, larger tractive torque
-    veh = WongVehicle(p)
+    veh = WongVehicle(WongConfig.from_params(p))
     _, tel = veh.step(states, 0.002)
     omega, torque = tel[tm.SPIN_RATE], tel[tm.POWERTRAIN_TORQUE]
     np.testing.assert_allclose(omega, omega[0], rtol=0, atol=1e-12)
@@ -73,7 +74,7 @@ def test_torque_distribution_ratio_limit(flat_params, level):
     states = level(p, 2.0)
     states.wheel_position[1:, 2] += 0.5       # only wheel 0 touches the ground, deflected 0.30 m (F_N 154 kN)
     states.wheel_position[0, 2] -= 0.30 - D_EQ
-    veh = WongVehicle(p)
+    veh = WongVehicle(WongConfig.from_params(p))
     _, tel = veh.step(states, 0.002)
     torque, total = tel[tm.POWERTRAIN_TORQUE], tel[tm.AVAILABLE_TORQUE][0]
     assert torque[0] == pytest.approx(0.375 * total, rel=1e-9)   # the loaded wheel would need all of it

@@ -90,12 +90,12 @@ def test_horizontal_spring_and_damper():
     assert f[0] == pytest.approx(-9237.95 + beta * 0.1, rel=1e-6)
     assert math.sqrt(k[0] / 234) / (2 * math.pi) == pytest.approx(10.0)
     # β_hor = 2 ζ_hor sqrt(m_w k_hor) (printed sqrt(2 ζ m_w k), see errata): ζ_hor = 0.2 is 0.2 of critical.
-    s = sp.Suspension({**P, "suspension.zeta_hor": 0.2})
+    s = sp.Suspension(sp.SuspensionConfig.from_params({**P, "suspension.zeta_hor": 0.2}))
     assert s.beta_hor / (2 * math.sqrt(234 * s.k_hor)) == pytest.approx(0.2)
 
 
 def test_composite_loads_sum_the_terms():
-    s = sp.Suspension(P)
+    s = sp.Suspension(sp.SuspensionConfig.from_params(P))
     travel = np.array([[0.01, 0.15], [0.0, -0.004], [0.0, 0.305]])
     rate = np.array([[0.1, 0.2], [0.0, -0.1], [0.0, 0.1]])
     out = s.loads(travel, rate)
@@ -116,7 +116,7 @@ def test_forces_are_equal_and_opposite_on_wheel_and_hull():
     b = VehicleBodies(1000.0, [500.0, 800.0, 900.0], 100.0, [5.0, 8.0, 5.0], np.array([[1.0, 0.0, -0.5]]),
                       gravity=(0.0, 0.0, 0.0))
     b.set_state([0, 0, 0], [1, 0, 0, 0], [0, 0, 0], [0, 0, 0], travel=np.array([[0.02, 0.10]]))
-    s = sp.Suspension(P)
+    s = sp.Suspension(sp.SuspensionConfig.from_params(P))
     p0 = b.linear_momentum()
     cg0 = (1000.0 * b.x + 100.0 * b.wheel_positions()[0]) / 1100.0
     z_wheel0 = b.wheel_positions()[0, 2]
@@ -141,6 +141,6 @@ def test_one_parameter_set_for_every_wheel():
     assert all(p.kind == "double" for p in rows if p.name not in sizes)
     travel = np.array([[0.01, 0.31], [0.01, 0.31]])       # wheel 0 front, wheel 7 rear: on the jounce stop
     rate = np.array([[0.2, 0.4], [0.2, 0.4]])
-    out = sp.Suspension(P).loads(travel, rate)
+    out = sp.Suspension(sp.SuspensionConfig.from_params(P)).loads(travel, rate)
     for a in (out.force, out.stiffness, out.damping):
         np.testing.assert_array_equal(a[0], a[1])

@@ -23,7 +23,7 @@ KT = 4.0e6
 
 @pytest.fixture(scope="module")
 def tyre() -> tire.Tire:
-    return tire.Tire(P, M, 8)
+    return tire.Tire(tire.TireConfig.from_params(P), M, 8)
 
 
 def test_run_constants_by_hand(tyre):

@@ -50,6 +50,8 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
+from egress_msgs_py.errors import ModelError, StepInputError
+
 from .added_mass import added_mass_operator
 from .fluids import Fluids
 from .grid import Grid, bilinear, face_average, interior
@@ -62,7 +64,7 @@ from .turbulence import MODELS, eddy_viscosity
 from .vof import VofAdvection
 
 
-class FlowBlowUp(RuntimeError):
+class FlowBlowUp(ModelError):
     """Numerical blow-up: names the step, the place (cell x, z) and the field."""
 
     def __init__(self, step: int, x: float, z: float, field_name: str, detail: str):
@@ -70,7 +72,7 @@ class FlowBlowUp(RuntimeError):
         super().__init__(f"flow blow-up at step {step}, cell x = {x:.3f} m, z = {z:.3f} m, field {field_name}: {detail}")
 
 
-class BodyOutsideDomain(RuntimeError):
+class BodyOutsideDomain(ModelError):
     """A moving body reaches past the x-ends of the flow domain, where its surface load has no flow to
     sample: names the body, the point and the domain's end."""
 
@@ -231,7 +233,7 @@ class DiscInput:
         if not 0.0 <= self.r_hub < self.r_tip:
             raise ValueError(f"disc {self.name!r}: radii hub {self.r_hub!r} m, tip {self.r_tip!r} m are not allowed: expected 0 <= hub < tip")
         if not math.isfinite(self.thrust_per_span):
-            raise ValueError(f"disc {self.name!r}: thrust_per_span {self.thrust_per_span!r} N/m is not allowed: expected a finite number")
+            raise StepInputError(f"disc {self.name!r}: thrust_per_span {self.thrust_per_span!r} N/m is not allowed: expected a finite number")
 
     def weight(self, s: np.ndarray) -> np.ndarray:
         """Relative load per unit height at distance s from the axis (zero beyond the tip)."""
@@ -496,7 +498,7 @@ class FlowSolver:
                 ix = np.nonzero(np.abs(X[:, 0] - cx) <= reach)[0]
                 kz = np.nonzero(np.abs(Z[0] - cz) <= reach)[0]
                 if ix.size == 0 or kz.size == 0:
-                    raise ValueError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
+                    raise StepInputError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
                 sel = (slice(ix[0], ix[-1] + 1), slice(kz[0], kz[-1] + 1))
                 xs = X[sel].ravel()[:, None, None] + sub[None, :, None] * dx
                 zs = Z[sel].ravel()[:, None, None] + sub[None, None, :] * dz
@@ -506,7 +508,7 @@ class FlowSolver:
                 k = np.mean(load * kern, axis=(1, 2))
                 norm = float(np.sum(k)) * g.cell_volume
                 if norm <= 0:
-                    raise ValueError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
+                    raise StepInputError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
                 a_face = self._face_alpha(a)[sel].ravel()
                 wet = float(np.sum(k * a_face)) * g.cell_volume / norm
                 wet_num += wet * comp**2

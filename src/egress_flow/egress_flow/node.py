@@ -21,14 +21,13 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
 from egress_msgs_py import codec, qos, telemetry, topics
+from egress_msgs_py.errors import ModelError
 from egress_msgs_py.payloads import Channels, VehicleLoads
 from egress_msgs_py.ros_node import ContractNode, run_node
 
 from .divergence import DivergenceDetector, Limits
 from .field_sampling import block_centres, block_counts, block_mean, cell_velocity
-from .flow_solver import BodyOutsideDomain, FlowBlowUp
-from .projection import PressureSolveError
-from .rigid_body import Loads, NumericalBlowUp, VehicleBodies
+from .rigid_body import Loads, VehicleBodies
 from .water import Water, WaterLoads
 
 
@@ -92,7 +91,7 @@ class FlowNode(ContractNode):
             return
         try:
             stats, water_loads = self._advance(loads)
-        except (NumericalBlowUp, FlowBlowUp, BodyOutsideDomain, PressureSolveError, ValueError) as exc:
+        except ModelError as exc:
             self.fail(f"step {self.k}: {exc}")
             return
         diverged = self.divergence.check(self.k, self.bodies, loads, water_loads)

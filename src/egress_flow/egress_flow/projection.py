@@ -47,6 +47,8 @@ import scipy.sparse as sp
 from scipy.linalg.lapack import dpbtrf, dpbtrs
 from threadpoolctl import threadpool_limits
 
+from egress_msgs_py.errors import ModelError
+
 from .grid import Grid, divergence, face_average, interior
 
 OPEN_FLOOR = 1e-4
@@ -58,7 +60,7 @@ OPEN_FLOOR = 1e-4
 threadpool_limits(limits=1, user_api="blas")
 
 
-class PressureSolveError(RuntimeError):
+class PressureSolveError(ModelError):
     """The pressure solve did not converge; ``cell`` is the flat index of the largest residual."""
 
     def __init__(self, cell: int, residual: float, iterations: int):

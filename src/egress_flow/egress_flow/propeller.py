@@ -59,6 +59,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from egress_msgs_py.errors import StepInputError
+
 #: Reynolds number of the base polynomials (Oosterveld & van Oossanen 1975).
 RN_REFERENCE = 2.0e6
 #: Chord at 0.75 R of a B-series blade: c = 2.073 (AE/A0) D / Z (Bernitsas et al. 1981).
@@ -193,17 +195,21 @@ def disc_loads(
 
     Returns:
         (T, Q) in N and N m, broadcast over the inputs.
+
+    Raises:
+        StepInputError: a speed, advance speed or wetted fraction outside what is allowed.
+        ValueError: a diameter or density that is not positive.
     """
     n, v_a, phi = (np.asarray(a, dtype=float) for a in (n, v_a, wetted))
     bad_n = n[~(np.isfinite(n) & (n >= 0.0))]
     if bad_n.size:
-        raise ValueError(f"propeller speed n = {float(bad_n.flat[0]):g} rev/s is not allowed: expected finite and >= 0 (astern not modelled)")
+        raise StepInputError(f"propeller speed n = {float(bad_n.flat[0]):g} rev/s is not allowed: expected finite and >= 0 (astern not modelled)")
     bad_v = v_a[~np.isfinite(v_a)]
     if bad_v.size:
-        raise ValueError(f"advance speed V_A = {float(bad_v.flat[0]):g} m/s is not allowed: expected a finite number")
+        raise StepInputError(f"advance speed V_A = {float(bad_v.flat[0]):g} m/s is not allowed: expected a finite number")
     bad_phi = phi[~((phi >= 0.0) & (phi <= 1.0))]
     if bad_phi.size:
-        raise ValueError(f"wetted fraction {float(bad_phi.flat[0]):g} is not allowed: expected in [0, 1]")
+        raise StepInputError(f"wetted fraction {float(bad_phi.flat[0]):g} is not allowed: expected in [0, 1]")
     if not (diameter > 0.0 and rho > 0.0):
         raise ValueError(f"diameter {diameter!r} m and rho {rho!r} kg/m^3 must be positive")
     j0 = open_water.j_zero_thrust()

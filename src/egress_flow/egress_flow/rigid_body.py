@@ -45,6 +45,7 @@ from typing import Any, Mapping
 import numpy as np
 from scipy.linalg.lapack import dgesv
 
+from egress_msgs_py.errors import ModelError
 from egress_msgs_py.frames import quat_to_matrix
 from egress_msgs_py.payloads import BodyStates, VehicleLoads
 
@@ -53,7 +54,7 @@ E_Y = np.array([0.0, 1.0, 0.0])
 E_Z = np.array([0.0, 0.0, 1.0])
 
 
-class NumericalBlowUp(RuntimeError):
+class NumericalBlowUp(ModelError):
     """The integration produced a non-finite value; the message names step and field."""
 
 

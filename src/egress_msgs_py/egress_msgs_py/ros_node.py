@@ -4,13 +4,17 @@
 with ROS descriptors (ranges, read-only), reports ``ready`` on ``/egress/node_status`` once
 all of its lockstep publishers and subscriptions are matched (the readiness barrier of
 docs/lockstep.md), reports errors there, and follows ``/egress/run_status`` so it knows
-when the run has ended.
+when the run has ended. An exception that escapes one of its callbacks is a bug (the models'
+deliberate errors, :mod:`egress_msgs_py.errors`, are caught where a node expects them): the node
+reports it as its error with the traceback, so it reaches the node's log and the run's failure
+reason.
 """
 
 from __future__ import annotations
 
 import os
 import sys
+import traceback
 from typing import Any, Callable, Mapping
 
 import rclpy
@@ -26,7 +30,8 @@ from . import codec, qos, topics
 from .params import SCHEMA, Param, ParameterError, read_scenario
 from .payloads import NodeStatus
 
-READY_POLL_S = 0.02
+WALL_POLL_S = 0.02
+"""Period (s) of the wall-clock poll, :meth:`ContractNode.on_wall_tick`."""
 PARENT_ENV = "EGRESS_PARENT_PID"
 
 
@@ -78,7 +83,7 @@ class ContractNode(Node):
         self._status_pub = self.create_publisher(DiagnosticArray, topics.NODE_STATUS, qos.STATUS)
         self.create_subscription(DiagnosticArray, topics.RUN_STATUS, self._on_run_status, qos.STATUS)
         self._wall = Clock(clock_type=ClockType.STEADY_TIME)
-        self._ready_timer = self.create_timer(READY_POLL_S, self._check_ready, clock=self._wall)
+        self._wall_timer = self.create_timer(WALL_POLL_S, self._reported(self.on_wall_tick), clock=self._wall)
         self._parent = int(os.environ.get(PARENT_ENV, "0"))
 
     # ------------------------------------------------------------------ parameters
@@ -92,6 +97,31 @@ class ContractNode(Node):
             value = self.get_parameter(p.name).value
             values[p.name] = p.check(list(value) if p.kind.endswith("_array") else value)
         return values
+
+    # ------------------------------------------------------------------ callbacks
+    def create_subscription(self, msg_type, topic, callback, *args, **kwargs):
+        """As :meth:`rclpy.node.Node.create_subscription`, with the callback under :meth:`_reported`."""
+        return super().create_subscription(msg_type, topic, self._reported(callback), *args, **kwargs)
+
+    def _reported(self, callback: Callable[..., None]) -> Callable[..., None]:
+        """``callback`` reporting an exception it lets through as this node's error, with its traceback."""
+
+        def call(*args: Any) -> None:
+            try:
+                callback(*args)
+            except Exception as exc:  # noqa: BLE001 (a bug: it is reported with its traceback, not hidden)
+                self.fail(internal_error(exc))
+
+        return call
+
+    def on_wall_tick(self) -> None:
+        """Called every :data:`WALL_POLL_S` of wall-clock time, also while the simulated clock stands still.
+
+        A stepped node stops when the process that started it is gone and reports ``ready`` once its
+        lockstep endpoints are matched; the supervisor runs the run's wall-clock loop here instead.
+        """
+        self._watch_parent()
+        self._announce_ready()
 
     # ------------------------------------------------------------------ readiness and status
     def lockstep_endpoints(self) -> list[Any]:
@@ -108,10 +138,12 @@ class ContractNode(Node):
                 return False
         return True
 
-    def _check_ready(self) -> None:
+    def _watch_parent(self) -> None:
         if self._parent and os.getppid() != self._parent:
             self.fail("the process that started this node is gone")
             self.run_finished = True
+
+    def _announce_ready(self) -> None:
         if not self._ready_sent and self._matched():
             self._ready_sent = True
             self.publish_status("ready")
@@ -135,6 +167,12 @@ class ContractNode(Node):
             terminal = True
         if terminal:
             self.run_finished = True
+
+
+def internal_error(exc: BaseException) -> str:
+    """The failure reason of an unexpected exception: its type and message, then its traceback."""
+    trace = "".join(traceback.format_exception(exc)).rstrip()
+    return f"internal error: {type(exc).__name__}: {exc}\n{trace}"
 
 
 def make_executor(context: rclpy.context.Context | None = None) -> EventsExecutor:

@@ -27,7 +27,7 @@ import yaml
 
 from egress_msgs_py import topics
 from egress_msgs_py.params import SCHEMA, ParameterError, read_scenario
-from egress_msgs_py.ros_node import make_executor
+from egress_msgs_py.ros_node import internal_error, make_executor
 
 from . import outcome
 from .progress import Progress
@@ -128,8 +128,9 @@ def write_params_file(path: Path, params: Mapping[str, Any]) -> None:
 def _spin(executor, supervisor) -> None:
     """Spin until the supervisor has finished the run.
 
-    Ctrl-C, or an exception escaping a node's callback (in-process runs), fails the run cleanly:
-    the bag is closed and summary.json names the cause (the traceback goes to stderr).
+    Ctrl-C, or an exception escaping the executor, fails the run cleanly: the bag is closed and
+    summary.json names the cause with its traceback (also on stderr). An exception in a node's callback
+    does not get here: the node reports it as its error (:class:`egress_msgs_py.ros_node.ContractNode`).
     """
     try:
         while not supervisor.done:
@@ -138,7 +139,7 @@ def _spin(executor, supervisor) -> None:
         supervisor.finish("failed", "interrupted by the user")
     except Exception as exc:  # noqa: BLE001 (any escaping error must still close the bag)
         traceback.print_exc()
-        supervisor.finish("failed", f"internal error: {type(exc).__name__}: {exc}")
+        supervisor.finish("failed", internal_error(exc))
 
 
 @contextmanager

@@ -88,7 +88,9 @@ class SupervisorNode(ContractNode):
         return self.summary is not None
 
     # ------------------------------------------------------------------ barrier, timeouts
-    def _check_ready(self) -> None:  # the base class's wall-clock poll drives the supervisor
+    def on_wall_tick(self) -> None:
+        """The run's wall-clock loop (the base class's poll, every ``WALL_POLL_S``): the ``watch`` callback,
+        the readiness barrier and the start, the step timeout, the progress report."""
         if self.done:
             return
         now = time.monotonic()
@@ -178,6 +180,11 @@ class SupervisorNode(ContractNode):
             self._publish_clock()
 
     # ------------------------------------------------------------------ the end
+    def fail(self, message: str) -> None:
+        """An error of the supervisor itself ends the run at once, with the message as its reason."""
+        super().fail(message)
+        self.finish("failed", f"{self.get_name()} reported an error: {message}")
+
     def finish(self, status: str, reason: str) -> None:
         """End the run: terminal run status, bag closed, summary.json written."""
         if self.done:

@@ -11,6 +11,7 @@ from typing import Any, Mapping
 from sensor_msgs.msg import JointState
 
 from egress_msgs_py import codec, qos, topics
+from egress_msgs_py.errors import ModelError
 from egress_msgs_py.payloads import BodyStates, Channels
 from egress_msgs_py.ros_node import ContractNode, run_node
 
@@ -50,7 +51,7 @@ class VehicleNode(ContractNode):
             return
         try:
             loads, channels = self.model.step(states, self.dt)
-        except (ValueError, FloatingPointError) as exc:
+        except ModelError as exc:
             self.fail(f"step {states.step}: {exc}")
             return
         self._telemetry_pub.publish(codec.encode_channels(Channels(states.stamp_ns, states.step, channels),

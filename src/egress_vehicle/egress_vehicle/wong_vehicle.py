@@ -37,6 +37,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from egress_msgs_py import telemetry as tm
+from egress_msgs_py.errors import StepInputError
 from egress_msgs_py.frames import quat_to_matrix
 from egress_msgs_py.payloads import BodyStates, VehicleLoads
 
@@ -117,12 +118,15 @@ class WongVehicle:
 
         Returns:
             (the loads, telemetry channels name -> 1-D array).
+
+        Raises:
+            StepInputError: body states with another number of wheels than the vehicle's.
         """
         if not dt > 0.0:
             raise ValueError(f"vehicle step dt {dt!r} s is not allowed: expected > 0")
         n = self.n
         if states.wheel_position.shape != (n, 3):
-            raise ValueError(f"body states hold {states.wheel_position.shape[0]} wheels: expected {n}")
+            raise StepInputError(f"body states hold {states.wheel_position.shape[0]} wheels: expected {n}")
         rot = quat_to_matrix(states.hull_quaternion)
         # ---- preliminary section
         c = self.substrate.contact(states.wheel_position, self.radius)

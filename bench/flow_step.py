@@ -28,22 +28,24 @@ import time
 import numpy as np
 from egress_msgs_py.params import SCHEMA
 
-from egress_flow.flow_solver import DiscInput, FlowConfig, FlowSolver
+from egress_flow.actuator_disc import DiscInput
+from egress_flow.flow_config import FlowConfig
+from egress_flow.flow_solver import FlowSolver
 from egress_flow.hull_geometry import HullShape, float_equilibrium
-from egress_flow.immersed import RigidBody
+from egress_flow.immersed import ImmersedBody
 from egress_flow.propeller import OpenWater
 
 DT_COUPLE = 0.002
 SPEED = 5.0 * 0.44704
 
 
-def hull_body(x: float, water: float) -> tuple[RigidBody, tuple[float, float], float]:
+def hull_body(x: float, water: float) -> tuple[ImmersedBody, tuple[float, float], float]:
     """The default hull afloat at x (reference point at its CG) moving at 5 mph; its disc centre (body
     frame) and the disc force per unit span."""
     values = SCHEMA.defaults()
     shape = HullShape.from_params(values)
     eq = float_equilibrium(shape, 30000.0, (0.0, 0.0), values["flow.water.density"])
-    body = RigidBody("hull", shape.polygon(), (x, water + eq.z_cg, eq.pitch), (SPEED, 0.0, 0.0))
+    body = ImmersedBody("hull", shape.polygon(), (x, water + eq.z_cg, eq.pitch), (SPEED, 0.0, 0.0))
     prop = (values["propeller.x_m"][0], values["propeller.z_m"][0])
     d = 2.0 * values["propeller.tip_radius_m"]
     n = values["propeller.speed_rpm"] / 60.0

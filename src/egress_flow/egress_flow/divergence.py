@@ -41,13 +41,80 @@ from egress_msgs_py.payloads import VehicleLoads
 
 from .propeller import OpenWater
 from .rigid_body import VehicleBodies
-from .water import WaterLoads
+from .coupling import WaterLoads
 
 STANDARD_GRAVITY = 9.80665  # m/s^2 (CGPM 1901)
 RPM = 2.0 * np.pi / 60.0  # rad/s per rev/min
 
 
-def speed_scale(p: Mapping[str, Any]) -> float:
+@dataclass(frozen=True)
+class DivergenceConfig:
+    """What the detector's bounds are derived from (SI; ``divergence.*`` and the scenario's figures).
+
+    Attributes:
+        speed_factor, load_factor: ``divergence.speed_factor`` and ``divergence.load_factor``.
+        flip_steps, flip_growth, flip_floor: ``divergence.flip_*``.
+        gravity: the scenario's gravity (m/s^2).
+        initial_speed: |``init.speed_mps``| (m/s).
+        hull_z: the hull's initial height (m, world).
+        foot_z: the ramp foot's (the ground's) height (m, world).
+        ramp_top: the ramp top's height (m, world), or None without a ramp.
+        water: (bottom, top) of the flow domain (m, world), or None without water.
+        wheel_speed_limit: the wheels' peripheral speed at the powertrain's spin limit (m/s).
+        prop_zero_thrust_speed: the propellers' zero-thrust advance speed J_0 n D (m/s; used with water).
+        mass: the vehicle's mass, hull and wheels (kg).
+        wheel_centres: (n, 3) wheel centres in the hull frame (m).
+        hull_length: the hull's length (m).
+    """
+
+    speed_factor: float
+    load_factor: float
+    flip_steps: int
+    flip_growth: float
+    flip_floor: float
+    gravity: float
+    initial_speed: float
+    hull_z: float
+    foot_z: float
+    ramp_top: float | None
+    water: tuple[float, float] | None
+    wheel_speed_limit: float
+    prop_zero_thrust_speed: float
+    mass: float
+    wheel_centres: tuple[tuple[float, float, float], ...]
+    hull_length: float
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> DivergenceConfig:
+        """Build from validated parameter values."""
+        water, prop_speed = None, 0.0
+        if p["flow.enabled"]:
+            water = (p["flow.domain.z0_m"], p["flow.domain.z0_m"] + p["flow.domain.height"])
+            nu = p["flow.water.viscosity"] / p["flow.water.density"]
+            j0 = OpenWater.from_params(p, nu).j_zero_thrust()
+            prop_speed = j0 * p["propeller.speed_rpm"] / 60.0 * 2.0 * p["propeller.tip_radius_m"]
+        ramp_top = p["substrate.foot_z_m"] + p["substrate.height_m"] if p["substrate.angle_deg"] > 0.0 else None
+        return cls(
+            speed_factor=p["divergence.speed_factor"],
+            load_factor=p["divergence.load_factor"],
+            flip_steps=p["divergence.flip_steps"],
+            flip_growth=p["divergence.flip_growth"],
+            flip_floor=p["divergence.flip_floor"],
+            gravity=p["sim.gravity_mps2"],
+            initial_speed=abs(p["init.speed_mps"]),
+            hull_z=p["init.hull_position_m"][2],
+            foot_z=p["substrate.foot_z_m"],
+            ramp_top=ramp_top,
+            water=water,
+            wheel_speed_limit=p["powertrain.omega_lim_rpm"] * RPM * p["vehicle.wheel_radius_m"],
+            prop_zero_thrust_speed=prop_speed,
+            mass=p["vehicle.hull_mass_kg"] + len(p["vehicle.wheel_x_m"]) * p["vehicle.wheel_mass_kg"],
+            wheel_centres=tuple(zip(p["vehicle.wheel_x_m"], p["vehicle.wheel_y_m"], p["vehicle.wheel_z_m"])),
+            hull_length=p["hull.length_m"],
+        )
+
+
+def speed_scale(c: DivergenceConfig) -> float:
     """An upper bound on the speeds the scenario can produce (m/s): v_0 + v_fall + v_drive.
 
     * v_0 = |``init.speed_mps``|, the initial speed;
@@ -66,39 +133,34 @@ def speed_scale(p: Mapping[str, Any]) -> float:
     the hull adds its travel rate and the hull's rotation, which the margin ``divergence.speed_factor``
     covers.
     """
-    g = p["sim.gravity_mps2"]
-    foot_z = p["substrate.foot_z_m"]
-    top = p["init.hull_position_m"][2]
-    if p["substrate.angle_deg"] > 0.0:
-        top = max(top, foot_z + p["substrate.height_m"])
-    bottom = foot_z
-    v_drive = p["powertrain.omega_lim_rpm"] * RPM * p["vehicle.wheel_radius_m"]
-    if p["flow.enabled"]:
-        bottom = p["flow.domain.z0_m"]
-        top = max(top, bottom + p["flow.domain.height"])
-        nu = p["flow.water.viscosity"] / p["flow.water.density"]
-        j0 = OpenWater.from_params(p, nu).j_zero_thrust()
-        v_drive += j0 * p["propeller.speed_rpm"] / 60.0 * 2.0 * p["propeller.tip_radius_m"]
-    v_fall = np.sqrt(2.0 * g * max(top - bottom, 0.0))
-    return float(abs(p["init.speed_mps"]) + v_fall + v_drive)
+    top = c.hull_z
+    if c.ramp_top is not None:
+        top = max(top, c.ramp_top)
+    bottom = c.foot_z
+    v_drive = c.wheel_speed_limit
+    if c.water is not None:
+        bottom = c.water[0]
+        top = max(top, c.water[1])
+        v_drive += c.prop_zero_thrust_speed
+    v_fall = np.sqrt(2.0 * c.gravity * max(top - bottom, 0.0))
+    return float(c.initial_speed + v_fall + v_drive)
 
 
-def weight(p: Mapping[str, Any]) -> float:
+def weight(c: DivergenceConfig) -> float:
     """The vehicle's weight (N), at standard gravity when the scenario's is weaker.
 
     Loads scale with the mass whatever the gravity (an impact, a thrust), so a weightless scenario
     keeps the bounds of standard gravity.
     """
-    mass = p["vehicle.hull_mass_kg"] + len(p["vehicle.wheel_x_m"]) * p["vehicle.wheel_mass_kg"]
-    return mass * max(p["sim.gravity_mps2"], STANDARD_GRAVITY)
+    return c.mass * max(c.gravity, STANDARD_GRAVITY)
 
 
-def lever_arm(p: Mapping[str, Any]) -> float:
+def lever_arm(c: DivergenceConfig) -> float:
     """The longest arm a load has about the hull CG (m): the farthest wheel centre, or with water half
     the hull's length (the flow's pressure acts along the whole hull)."""
-    wheels = np.column_stack([p["vehicle.wheel_x_m"], p["vehicle.wheel_y_m"], p["vehicle.wheel_z_m"]])
+    wheels = np.array(c.wheel_centres, dtype=float).reshape(-1, 3)
     arm = float(np.linalg.norm(wheels, axis=1).max())
-    return max(arm, 0.5 * p["hull.length_m"]) if p["flow.enabled"] else arm
+    return max(arm, 0.5 * c.hull_length) if c.water is not None else arm
 
 
 @dataclass(frozen=True)
@@ -125,14 +187,15 @@ class Limits:
     load_factor: float
 
     @classmethod
-    def from_params(cls, p: Mapping[str, Any]) -> "Limits":
-        w, arm = weight(p), lever_arm(p)
-        force = p["divergence.load_factor"] * w
-        floor = p["divergence.flip_floor"] * w
-        return cls(speed=p["divergence.speed_factor"] * speed_scale(p), force=force, torque=force * arm,
-                   flip_steps=p["divergence.flip_steps"], flip_growth=p["divergence.flip_growth"],
+    def of(cls, c: DivergenceConfig) -> Limits:
+        """The limits of a scenario."""
+        w, arm = weight(c), lever_arm(c)
+        force = c.load_factor * w
+        floor = c.flip_floor * w
+        return cls(speed=c.speed_factor * speed_scale(c), force=force, torque=force * arm,
+                   flip_steps=c.flip_steps, flip_growth=c.flip_growth,
                    flip_floor_force=floor, flip_floor_torque=floor * arm,
-                   speed_factor=p["divergence.speed_factor"], load_factor=p["divergence.load_factor"])
+                   speed_factor=c.speed_factor, load_factor=c.load_factor)
 
 
 @dataclass

@@ -1,5 +1,5 @@
 """The two-phase flow solver of the flow/6DOF node: one call per advance (a coupling step, or a window
-of several: ``egress_flow.water``).
+of several: ``egress_flow.coupling``); its settings are :class:`~egress_flow.flow_config.FlowConfig`.
 
 Replaces STAR-CCM+ of the egress paper (sections 2.2, 4.1) with an
 incompressible two-phase Navier-Stokes solver in the vertical x-z plane:
@@ -12,8 +12,8 @@ incompressible two-phase Navier-Stokes solver in the vertical x-z plane:
   upwind face values), variable-viscosity stress with
   a Smagorinsky eddy viscosity, gravity, CSF surface tension and actuator-disc
   sources (:mod:`egress_flow.momentum`, :mod:`egress_flow.turbulence`,
-  :mod:`egress_flow.surface_tension`); variable-density projection with the
-  immersed solids' penalisation (:mod:`egress_flow.projection`,
+  :mod:`egress_flow.surface_tension`, :mod:`egress_flow.actuator_disc`);
+  variable-density projection with the immersed solids' penalisation (:mod:`egress_flow.projection`,
   :mod:`egress_flow.immersed`);
 * adaptive sub-steps inside each advance under the limits of
   :func:`stable_time_step` (the one CFL helper).
@@ -43,25 +43,32 @@ advance measured from its first projection, ``FlowStepResult.added_mass``
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping, Sequence
+from typing import Sequence
 
 import numpy as np
 
-from egress_msgs_py.errors import ModelError, StepInputError
+from egress_msgs_py.errors import ModelError
 
+from .actuator_disc import DiscInput, DiscResult, disc_sources
 from .added_mass import added_mass_operator
+from .flow_config import FlowConfig
 from .fluids import Fluids
-from .grid import Grid, bilinear, face_average, interior
-from .immersed import RigidBody, SurfaceLoad, SurfaceSamples, ramp_polygon, signed_distance, solid_fractions
-from .momentum import SCHEMES, ghost_pad, mass_sweeps, transport, viscous
+from .grid import Grid, bilinear, face_values
+from .immersed import ImmersedBody, SurfaceLoad, SurfaceSamples, ramp_polygon, signed_distance, solid_fractions
+from .momentum import ghost_pad, mass_sweeps, transport, viscous
 from .projection import PressureSolveError, Projection
-from .propeller import disc_area_fractions, projected_weight
 from .surface_tension import csf_force
-from .turbulence import MODELS, eddy_viscosity
+from .turbulence import eddy_viscosity
 from .vof import VofAdvection
+
+VISCOUS_SAFETY = 0.9
+"""Fraction of the explicit viscous limit 1 / (2 nu (1/dx^2 + 1/dz^2)) a sub-step takes. At the limit
+itself the shortest (checkerboard) mode of the explicit diffusion is only neutrally stable (its
+amplification factor is -1), and the limit is evaluated with the largest viscosity of the previous
+sub-step while the sub-step recomputes the eddy viscosity from its own velocities; 10 % below the
+limit every mode decays for a viscosity up to 11 % larger than the one the limit saw."""
 
 
 class FlowBlowUp(ModelError):
@@ -80,199 +87,6 @@ class BodyOutsideDomain(ModelError):
         self.body, self.x = body, x
         super().__init__(f"body {body!r} reaches x = {x:.3f} m, outside the flow domain's x range "
                          f"[{x_min:.3f}, {x_max:.3f}] m (domain coordinates): lengthen the domain or end the run sooner")
-
-
-@dataclass(frozen=True)
-class RampSpec:
-    """The ramp plate: top surface from (foot_x, foot_z) up at angle_deg to height H above foot_z, then flat."""
-
-    foot_x: float
-    foot_z: float
-    angle_deg: float
-    height: float
-    thickness: float
-
-
-@dataclass(frozen=True)
-class FlowConfig:
-    """Settings of the flow solver (SI).  Defaults are those of ``egress_msgs_py.params.flow``."""
-
-    length: float = 40.0
-    height: float = 8.0
-    cells_x: int = 160
-    cells_z: int = 32
-    water_level: float = 5.0
-    front: str = "outlet"
-    cfl: float = 0.45
-    fluids: Fluids = field(default_factory=Fluids)
-    turbulence: str = "smagorinsky"
-    c_s: float = 0.1
-    advection: str = "tvd"
-    surface_tension: bool = True
-    ramp: RampSpec | None = None
-    advance_ahead: float = 1.0
-    advance_height: float = 1.0
-    sample_offset_cells: float = 2.0
-    max_substeps: int = 200
-    damping_zones: tuple[float, float] = (0.0, 0.0)
-    damping_rate: float = 0.0
-
-    def __post_init__(self) -> None:
-        def bad(name: str, value: Any, allowed: str) -> ValueError:
-            return ValueError(f"flow parameter {name} = {value!r} is not allowed: expected {allowed}")
-
-        for name in ("length", "height"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v > 0):
-                raise bad(name, v, "a finite number > 0 (m)")
-        for name in ("cells_x", "cells_z"):
-            v = getattr(self, name)
-            if not (isinstance(v, int) and v >= 3):
-                raise bad(name, v, "an integer >= 3")
-        if not 0.0 < self.water_level <= self.height:
-            raise bad("water_level", self.water_level, f"in (0, {self.height}] m (height above the domain bottom)")
-        if self.front not in ("outlet", "wall"):
-            raise bad("front", self.front, "'outlet' or 'wall'")
-        if not 0.0 < self.cfl <= 0.5:
-            raise bad("cfl", self.cfl, "in (0, 0.5] (split geometric VOF is bounded up to 0.5)")
-        if self.turbulence not in MODELS:
-            raise bad("turbulence", self.turbulence, "one of " + ", ".join(MODELS))
-        if self.advection not in SCHEMES:
-            raise bad("advection", self.advection, "one of " + ", ".join(SCHEMES))
-        if not 0.0 <= self.c_s <= 0.5:
-            raise bad("c_s", self.c_s, "in [0, 0.5]")
-        if self.ramp is not None:
-            h = max(self.length / self.cells_x, self.height / self.cells_z)
-            if self.ramp.thickness < 1.5 * h:
-                raise bad("ramp.thickness", self.ramp.thickness, f">= 1.5 cells ({1.5 * h:.3f} m) so the penalised plate blocks the flow")
-        if len(self.damping_zones) != 2 or any(not (0.0 <= z <= 0.5 * self.length) for z in self.damping_zones):
-            raise bad("damping_zones", self.damping_zones, f"two widths in [0, {0.5 * self.length}] m (x-min, x-max)")
-        if not (math.isfinite(self.damping_rate) and self.damping_rate >= 0):
-            raise bad("damping_rate", self.damping_rate, "a finite number >= 0 (1/s)")
-        for name in ("advance_ahead", "advance_height", "sample_offset_cells"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v > 0):
-                raise bad(name, v, "a finite number > 0")
-
-    @classmethod
-    def from_params(cls, values: Mapping[str, Any], ramp: tuple[float, float, float, float] | None = None) -> FlowConfig:
-        """Build from flat parameter values (``flow.*`` of ``egress_msgs_py.params.flow``, ``sim.gravity_mps2``).
-
-        Args:
-            values: the validated parameter values.
-            ramp: (foot_x, foot_z, angle_deg, height) of the ramp in the flow domain, or None for open water;
-                its plate thickness is ``flow.ramp.thickness``.
-        """
-        v = values
-        fluids = Fluids(
-            rho_water=v["flow.water.density"],
-            mu_water=v["flow.water.viscosity"],
-            rho_air=v["flow.air.density"],
-            mu_air=v["flow.air.viscosity"],
-            sigma=v["flow.surface_tension"],
-            gravity=v["sim.gravity_mps2"],
-        )
-        return cls(
-            length=v["flow.domain.length"],
-            height=v["flow.domain.height"],
-            cells_x=v["flow.grid.cells_x"],
-            cells_z=v["flow.grid.cells_z"],
-            water_level=v["flow.water_level"],
-            front=v["flow.front_boundary"],
-            cfl=v["flow.cfl"],
-            fluids=fluids,
-            turbulence=v["flow.turbulence.model"],
-            c_s=v["flow.turbulence.c_s"],
-            advection=v["flow.momentum.advection"],
-            surface_tension=v["flow.surface_tension"] > 0.0,
-            ramp=None if ramp is None else RampSpec(*ramp, thickness=v["flow.ramp.thickness"]),
-            advance_ahead=v["flow.disc.advance_ahead"],
-            advance_height=v["flow.disc.advance_height"],
-            sample_offset_cells=v["flow.body.sample_offset_cells"],
-            max_substeps=v["flow.max_substeps"],
-            damping_zones=(v["flow.damping.zone_aft"], v["flow.damping.zone_front"]),
-            damping_rate=v["flow.damping.rate"],
-        )
-
-
-@dataclass(frozen=True)
-class DiscInput:
-    """An actuator disc (propeller) as a momentum source, per unit span.
-
-    In the x-z plane the disc is the segment of height 2 r_tip through the shaft axis,
-    perpendicular to ``axis``; its force per unit span is spread over that segment with the
-    weight ``loading(s)`` of the distance s from the axis (default: the Abel projection of
-    Goldstein's optimum across the span, :func:`egress_flow.propeller.projected_weight`) and
-    over the axial ``thickness`` with a hat kernel.
-
-    Attributes:
-        name: identifier.
-        centre: (x, z) of the disc centre (m).
-        axis: unit vector of the thrust on the vehicle (the fluid is pushed the other way).
-        r_hub, r_tip: hub and tip radius (m).
-        thrust_per_span: thrust on the vehicle along ``axis`` per unit span (N/m), before wetting.
-        velocity: (u, w) of the disc centre (m/s), to form the advance speed.
-        thickness: axial length over which the force is spread (m); at least one cell is used.
-        loading: s -> relative thrust per unit height at distance s from the axis (any scale), or None.
-    """
-
-    name: str
-    centre: tuple[float, float]
-    axis: tuple[float, float]
-    r_hub: float
-    r_tip: float
-    thrust_per_span: float
-    velocity: tuple[float, float] = (0.0, 0.0)
-    thickness: float = 0.1
-    loading: Callable[[np.ndarray], np.ndarray] | None = None
-
-    def __post_init__(self) -> None:
-        n = math.hypot(*self.axis)
-        if not abs(n - 1.0) < 1e-6:
-            raise ValueError(f"disc {self.name!r}: axis {self.axis!r} is not allowed: expected a unit vector")
-        if not 0.0 <= self.r_hub < self.r_tip:
-            raise ValueError(f"disc {self.name!r}: radii hub {self.r_hub!r} m, tip {self.r_tip!r} m are not allowed: expected 0 <= hub < tip")
-        if not math.isfinite(self.thrust_per_span):
-            raise StepInputError(f"disc {self.name!r}: thrust_per_span {self.thrust_per_span!r} N/m is not allowed: expected a finite number")
-
-    def weight(self, s: np.ndarray) -> np.ndarray:
-        """Relative load per unit height at distance s from the axis (zero beyond the tip)."""
-        s = np.abs(s)
-        if self.loading is None:
-            table_s, table_w = _goldstein_table(self.r_hub, self.r_tip)
-            w = np.interp(s, table_s, table_w)
-        else:
-            w = self.loading(s)
-        return np.where(s <= self.r_tip, w, 0.0)
-
-
-@functools.lru_cache(maxsize=16)
-def _goldstein_table(r_hub: float, r_tip: float) -> tuple[np.ndarray, np.ndarray]:
-    """The projected Goldstein weight tabulated on 513 heights (it is evaluated every sub-step)."""
-    s = np.linspace(0.0, r_tip, 513)
-    return s, projected_weight(s, r_hub, r_tip)
-
-
-@functools.lru_cache(maxsize=16)
-def _advance_bands(half_h: float, r_tip: float) -> tuple[np.ndarray, np.ndarray]:
-    """Centres of the 16 sampling bands across a segment of half-height half_h and their disc-area shares."""
-    edges = np.linspace(-half_h, half_h, 17)
-    return 0.5 * (edges[1:] + edges[:-1]), disc_area_fractions(edges * (r_tip / half_h), r_tip)
-
-
-@dataclass
-class DiscResult:
-    """What the flow tells the caller about one disc after a coupling step."""
-
-    name: str
-    inflow_velocity: float
-    """Mean fluid velocity along the axis over the sampling segment (m/s)."""
-    advance_speed: float
-    """(disc velocity - fluid velocity) . axis over the sampling segment (m/s), for J = V_a / (n D)."""
-    wet_fraction: float
-    """Loading-weighted water fraction over the disc (0 out of the water, 1 fully submerged)."""
-    applied_thrust_per_span: float
-    """Thrust actually exchanged with the water (N/m): thrust_per_span * wet_fraction; its reaction goes to the hull."""
 
 
 @dataclass
@@ -320,7 +134,7 @@ def stable_time_step(
     if wmax > 0:
         limits.append(cfl * dz / wmax)
     if nu_max > 0:
-        limits.append(0.9 / (2.0 * nu_max * (1.0 / dx**2 + 1.0 / dz**2)))
+        limits.append(VISCOUS_SAFETY / (2.0 * nu_max * (1.0 / dx**2 + 1.0 / dz**2)))
     if fluids.sigma > 0:
         limits.append(math.sqrt((fluids.rho_water + fluids.rho_air) * h**3 / (4.0 * math.pi * fluids.sigma)))
     if fluids.gravity > 0:
@@ -337,7 +151,7 @@ class FlowSolver:
             ramp plate, which never moves, stays filled with the still water around it).
     """
 
-    def __init__(self, config: FlowConfig, bodies: Sequence[RigidBody] = ()):
+    def __init__(self, config: FlowConfig, bodies: Sequence[ImmersedBody] = ()):
         self.config = config
         self.fluids = config.fluids
         self.grid = Grid.from_extent((config.length, config.height), (config.cells_x, config.cells_z))
@@ -448,7 +262,7 @@ class FlowSolver:
         return bilinear(self.grid, self.p, None, x, z)
 
     # ------------------------------------------------------------- solids
-    def _solids(self, bodies: Sequence[RigidBody], poses: Sequence[tuple[float, float, float]]):
+    def _solids(self, bodies: Sequence[ImmersedBody], poses: Sequence[tuple[float, float, float]]):
         """Face open fractions and solid fluxes of the ramp and the bodies at their poses, and each body's
         own faces (:data:`egress_flow.added_mass.BodyFaces`: where its solid fraction is the one used)."""
         g = self.grid
@@ -475,70 +289,8 @@ class FlowSolver:
             return None, None, owned
         return [1.0 - p for p in phi], flux, owned
 
-    # -------------------------------------------------------------- discs
-    def _disc_sources(self, discs: Sequence[DiscInput]) -> tuple[np.ndarray, np.ndarray, list[DiscResult]]:
-        g = self.grid
-        fu = np.zeros(g.face_shape(0))
-        fw = np.zeros(g.face_shape(1))
-        results = []
-        dx, dz = g.spacing
-        sub = (np.arange(3) + 0.5) / 3.0 - 0.5
-        for d in discs:
-            ax, az = d.axis
-            tx, tz = -az, ax
-            cx, cz = d.centre
-            half = max(0.5 * d.thickness, abs(ax) * dx + abs(az) * dz)
-            reach = d.r_tip + half + 2.0 * max(dx, dz)
-            wet_num = wet_den = 0.0
-            for a, (f, comp) in enumerate(((fu, ax), (fw, az))):
-                if abs(comp) < 1e-12:
-                    continue
-                X, Z = self._face_xz[a]
-                # the faces within reach form a rectangle of the face array: its index window
-                ix = np.nonzero(np.abs(X[:, 0] - cx) <= reach)[0]
-                kz = np.nonzero(np.abs(Z[0] - cz) <= reach)[0]
-                if ix.size == 0 or kz.size == 0:
-                    raise StepInputError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
-                sel = (slice(ix[0], ix[-1] + 1), slice(kz[0], kz[-1] + 1))
-                xs = X[sel].ravel()[:, None, None] + sub[None, :, None] * dx
-                zs = Z[sel].ravel()[:, None, None] + sub[None, None, :] * dz
-                s_ax = (xs - cx) * ax + (zs - cz) * az
-                load = d.weight((xs - cx) * tx + (zs - cz) * tz)
-                kern = np.maximum(0.0, 1.0 - np.abs(s_ax) / half) / half
-                k = np.mean(load * kern, axis=(1, 2))
-                norm = float(np.sum(k)) * g.cell_volume
-                if norm <= 0:
-                    raise StepInputError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
-                a_face = self._face_alpha(a)[sel].ravel()
-                wet = float(np.sum(k * a_face)) * g.cell_volume / norm
-                wet_num += wet * comp**2
-                wet_den += comp**2
-                f[sel] += (-d.thrust_per_span * comp * k * a_face / norm).reshape(f[sel].shape)
-            wet = wet_num / wet_den
-            # advance speed: mean inflow over a segment of advance_height * D, advance_ahead * D ahead
-            D = 2.0 * d.r_tip
-            half_h = 0.5 * self.config.advance_height * D
-            s, area = _advance_bands(half_h, d.r_tip)
-            px = cx + self.config.advance_ahead * D * ax + s * tx
-            pz = cz + self.config.advance_ahead * D * az + s * tz
-            us, ws = bilinear(g, self.u, 0, px, pz), bilinear(g, self.w, 1, px, pz)
-            inflow = float(np.sum(area * (us * ax + ws * az)) / np.sum(area))
-            va = (d.velocity[0] * ax + d.velocity[1] * az) - inflow
-            results.append(DiscResult(d.name, inflow, va, wet, d.thrust_per_span * wet))
-        return fu, fw, results
-
-    def _face_alpha(self, axis: int) -> np.ndarray:
-        g = self.grid
-        out = np.zeros(g.face_shape(axis))
-        out[interior(axis, 2)] = face_average(self.alpha, axis)
-        if axis == 0:
-            out[0], out[-1] = self.alpha[0], self.alpha[-1]
-        else:
-            out[:, 0], out[:, -1] = self.alpha[:, 0], self.alpha[:, -1]
-        return out
-
     # ------------------------------------------------------------ advance
-    def advance(self, dt_couple: float, bodies: Sequence[RigidBody] = (), discs: Sequence[DiscInput] = (),
+    def advance(self, dt_couple: float, bodies: Sequence[ImmersedBody] = (), discs: Sequence[DiscInput] = (),
                 measure_added_mass: bool = False) -> FlowStepResult:
         """Advance the flow by ``dt_couple`` (a coupling step or a flow window) with bodies moving at their given velocities.
 
@@ -601,7 +353,7 @@ class FlowSolver:
         return FlowStepResult(self.time, loads, disc_results, substeps, max_cfl, vol, (vol - self.volume0 - inflow) / self.volume0,
                               inflow, iters, added)
 
-    def _substep(self, h: float, bodies: Sequence[RigidBody], poses,
+    def _substep(self, h: float, bodies: Sequence[ImmersedBody], poses,
                  discs: Sequence[DiscInput]) -> tuple[list[DiscResult], int, list]:
         """One sub-step; returns the disc results, the pressure iterations and each body's own faces
         (:data:`egress_flow.added_mass.BodyFaces`)."""
@@ -626,15 +378,11 @@ class FlowSolver:
             fw += sw
         results: list[DiscResult] = []
         if discs:
-            du, dw, results = self._disc_sources(discs)
+            du, dw, results = disc_sources(g, self._face_xz, self.alpha, self.u, self.w, discs,
+                                           self.config.advance_ahead, self.config.advance_height)
             fu += du
             fw += dw
-        rho_u = np.empty(g.face_shape(0))
-        rho_u[1:-1] = face_average(rho, 0)
-        rho_u[0], rho_u[-1] = rho[0], rho[-1]
-        rho_w = np.empty(g.face_shape(1))
-        rho_w[:, 1:-1] = face_average(rho, 1)
-        rho_w[:, 0], rho_w[:, -1] = rho[:, 0], rho[:, -1]
+        rho_u, rho_w = face_values(rho, 0), face_values(rho, 1)
         if self._damping[0] is not None:
             u_conv = u_conv / (1.0 + h * self._damping[0])
             w_conv = w_conv / (1.0 + h * self._damping[1])

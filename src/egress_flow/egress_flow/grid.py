@@ -151,12 +151,30 @@ def edge_pad(a: np.ndarray, axis: int | None = None) -> np.ndarray:
 
 
 def face_average(cell: np.ndarray, axis: int) -> np.ndarray:
-    """Arithmetic mean of a cell field onto the interior faces normal to ``axis`` (n - 1 faces)."""
+    """Arithmetic mean of a cell field onto the interior faces normal to ``axis`` (n - 1 faces): the mean
+    of each pair of neighbours along ``axis``."""
+    if axis == 0:
+        return 0.5 * (cell[:-1] + cell[1:])
+    if axis == cell.ndim - 1:
+        return 0.5 * (cell[..., :-1] + cell[..., 1:])
     lo = [slice(None)] * cell.ndim
     hi = [slice(None)] * cell.ndim
     lo[axis] = slice(0, -1)
     hi[axis] = slice(1, None)
     return 0.5 * (cell[tuple(lo)] + cell[tuple(hi)])
+
+
+def face_values(cell: np.ndarray, axis: int) -> np.ndarray:
+    """A cell field on every face normal to ``axis`` (n + 1 faces): the mean of the two cells on the
+    interior faces (:func:`face_average`), the value of the one cell inside the domain on the two
+    boundary faces."""
+    out = np.empty(cell.shape[:axis] + (cell.shape[axis] + 1,) + cell.shape[axis + 1:])
+    out[interior(axis, cell.ndim)] = face_average(cell, axis)
+    first = [slice(None)] * cell.ndim
+    last = [slice(None)] * cell.ndim
+    first[axis], last[axis] = 0, -1
+    out[tuple(first)], out[tuple(last)] = cell[tuple(first)], cell[tuple(last)]
+    return out
 
 
 def interior(axis: int, ndim: int) -> tuple[slice, ...]:

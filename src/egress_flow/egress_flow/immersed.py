@@ -43,7 +43,7 @@ from .grid import Grid, bilinear_at, bilinear_weights, diff
 
 
 @dataclass(frozen=True)
-class RigidBody:
+class ImmersedBody:
     """A moving immersed rigid body in the x-z plane.
 
     Attributes:
@@ -233,7 +233,7 @@ class SurfaceSamples:
     at_w: tuple[np.ndarray, ...]
 
     @classmethod
-    def of(cls, grid: Grid, body: RigidBody, pose: tuple[float, float, float], offset_cells: float,
+    def of(cls, grid: Grid, body: ImmersedBody, pose: tuple[float, float, float], offset_cells: float,
            obstacle: np.ndarray | None = None) -> SurfaceSamples:
         """Samples ``offset_cells`` cells outside the surface; where a static ``obstacle`` polygon (the ramp
         plate) is nearer than twice that, halfway to it, so that no sample lies in the other solid, whose
@@ -267,7 +267,7 @@ class SurfaceSamples:
         return bilinear_at(p, self.at_c) - self.delta * (self.nx * bilinear_at(dpdx, self.at_u)
                                                           + self.nz * bilinear_at(dpdz, self.at_w))
 
-    def load(self, grid: Grid, body: RigidBody, pose: tuple[float, float, float], p: np.ndarray, u: np.ndarray,
+    def load(self, grid: Grid, body: ImmersedBody, pose: tuple[float, float, float], p: np.ndarray, u: np.ndarray,
              w: np.ndarray, mu_eff: np.ndarray) -> SurfaceLoad:
         """Pressure and shear load of the fields on the surface (:func:`surface_load`)."""
         ps = self.surface_pressure(grid, p)
@@ -295,7 +295,7 @@ class SurfaceSamples:
 
 def surface_load(
     grid: Grid,
-    body: RigidBody,
+    body: ImmersedBody,
     pose: tuple[float, float, float],
     p: np.ndarray,
     u: np.ndarray,

@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from .fluids import Fluids
-from .grid import Grid, diff, edge_pad
+from .grid import Grid, diff, edge_pad, face_average, face_values
 from .vof import Advected
 
 
@@ -116,11 +116,6 @@ def _mid_values(P: np.ndarray, positive: np.ndarray, axis: int, limited: np.ndar
     return np.where(positive, lo, hi)
 
 
-def _average_pairs(a: np.ndarray, axis: int) -> np.ndarray:
-    """Mean of consecutive entries along ``axis``."""
-    return 0.5 * (a[1:] + a[:-1]) if axis == 0 else 0.5 * (a[:, 1:] + a[:, :-1])
-
-
 def _pad(a: np.ndarray, axis: int, value: float | bool) -> np.ndarray:
     """2-D ``a`` with one layer of ``value`` on both ends of ``axis`` (``np.pad`` without its per-call overhead)."""
     shape = list(a.shape)
@@ -195,7 +190,7 @@ def transport(grid: Grid, u: np.ndarray, w: np.ndarray, outlet: bool, sweeps: li
         lo, hi = [slice(None), slice(None)], [slice(None), slice(None)]
         lo[a], hi[a] = slice(0, -1), slice(1, None)
         for c in (0, 1):
-            through = _average_pairs(edge_pad(flux, c) if a == c else _pad(flux, c, 0.0), c)
+            through = face_average(edge_pad(flux, c) if a == c else _pad(flux, c, 0.0), c)
             d = _control_volume_share(dilatation, c)
             muscl = None
             if limited:
@@ -214,7 +209,7 @@ def transport(grid: Grid, u: np.ndarray, w: np.ndarray, outlet: bool, sweeps: li
 def _control_volume_share(cell: np.ndarray, axis: int) -> np.ndarray:
     """Each ``axis`` face's control-volume share of a per-cell quantity: half of each of its two cells,
     half of the one inside the domain at the boundary faces."""
-    share = _average_pairs(edge_pad(cell, axis), axis)
+    share = face_values(cell, axis)
     if axis == 0:
         share[0] *= 0.5
         share[-1] *= 0.5

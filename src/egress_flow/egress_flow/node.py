@@ -25,14 +25,14 @@ from egress_msgs_py.errors import ModelError
 from egress_msgs_py.payloads import Channels, VehicleLoads
 from egress_msgs_py.ros_node import ContractNode, run_node
 
-from .divergence import DivergenceDetector, Limits
+from .coupling import CouplingConfig, VehicleFlowCoupling, WaterLoads
+from .divergence import DivergenceConfig, DivergenceDetector, Limits
 from .field_sampling import block_centres, block_counts, block_mean, cell_velocity
 from .rigid_body import Loads, VehicleBodies
-from .water import Water, WaterLoads
 
 
 class FlowNode(ContractNode):
-    """The flow/6DOF node (``flow.enabled`` false: rigid bodies only)."""
+    """The flow/6DOF node (``flow.enabled`` false: rigid bodies only; ``water`` is then None)."""
 
     def __init__(self, *, overrides: Mapping[str, Any] | None = None, context=None):
         super().__init__(topics.FLOW_NODE, "flow", overrides=overrides, context=context)
@@ -40,8 +40,8 @@ class FlowNode(ContractNode):
         self.dt_ns = int(round(p["sim.dt_s"] * 1e9))
         self.dt = self.dt_ns * 1e-9
         self.bodies = VehicleBodies.from_params(p)
-        self.water = Water(p, self.bodies) if p["flow.enabled"] else None
-        self.divergence = DivergenceDetector(Limits.from_params(p))
+        self.water = VehicleFlowCoupling(CouplingConfig.from_params(p), self.bodies) if p["flow.enabled"] else None
+        self.divergence = DivergenceDetector(Limits.of(DivergenceConfig.from_params(p)))
         self._wheel_torque = np.zeros(self.bodies.n)
         self._telemetry_every = p["flow.telemetry_every_steps"]
         self._downsample = p["flow.telemetry_downsample"]

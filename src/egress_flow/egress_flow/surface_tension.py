@@ -18,6 +18,18 @@ import numpy as np
 
 from .grid import Grid, edge_pad
 
+INTERFACE_BAND = 1e-6
+"""Cells whose water fraction lies within INTERFACE_BAND of 0 or 1 count as empty or full: the
+geometric VOF leaves round-off residues (of order 1e-15, :mod:`egress_flow.vof`) in the cells it fills
+or empties, and a curvature and a CSF force there would belong to no surface. The value is safe: it is
+far above those residues, and the water it leaves out, a film of 1e-6 of a cell (0.25 um on the
+default 0.25 m cells), carries no surface force worth resolving."""
+
+
+def interface_cells(alpha: np.ndarray) -> np.ndarray:
+    """Where the free surface passes: the cells whose water fraction is inside the :data:`INTERFACE_BAND`."""
+    return (alpha > INTERFACE_BAND) & (alpha < 1.0 - INTERFACE_BAND)
+
 
 def smooth(alpha: np.ndarray) -> np.ndarray:
     """One pass of the separable 1-2-1 filter (edge values repeated)."""
@@ -42,8 +54,7 @@ def curvature(grid: Grid, alpha: np.ndarray) -> np.ndarray:
     ) / dz
     # the interior cells of the padded array are the grid cells
     kappa = -div
-    band = (alpha > 1e-6) & (alpha < 1.0 - 1e-6)
-    return np.where(band, kappa, 0.0)
+    return np.where(interface_cells(alpha), kappa, 0.0)
 
 
 def csf_force(grid: Grid, alpha: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray]:
@@ -54,7 +65,7 @@ def csf_force(grid: Grid, alpha: np.ndarray, sigma: float) -> tuple[np.ndarray, 
     """
     fu = np.zeros(grid.face_shape(0))
     fw = np.zeros(grid.face_shape(1))
-    band = (alpha > 1e-6) & (alpha < 1.0 - 1e-6)
+    band = interface_cells(alpha)
     if sigma == 0.0 or not band.any():
         return fu, fw
     rows = np.nonzero(band.any(axis=1))[0]

@@ -6,8 +6,9 @@ import dataclasses
 import numpy as np
 import pytest
 
-from egress_flow.flow_solver import FlowConfig, FlowSolver
-from egress_flow.immersed import RigidBody
+from egress_flow.flow_config import FlowConfig
+from egress_flow.flow_solver import FlowSolver
+from egress_flow.immersed import ImmersedBody
 
 R = 0.25
 _TH = np.linspace(0.0, 2.0 * np.pi, 97)[:-1]
@@ -17,7 +18,7 @@ RHO_PI_R2 = 1000.0 * np.pi * R * R  # potential-flow added mass of a circle per 
 
 def _circle_operator(z: float, cells_per_m: int = 20, height: float = 5.0) -> np.ndarray:
     """Added mass of the circle at depth z in a 5 m wide tank filled to 4.9 m, from one advance."""
-    body = RigidBody("c", CIRCLE, (2.5, z, 0.0))
+    body = ImmersedBody("c", CIRCLE, (2.5, z, 0.0))
     cfg = FlowConfig(length=5.0, height=height, cells_x=5 * cells_per_m, cells_z=round(height * cells_per_m),
                      water_level=4.9, front="wall", surface_tension=False)
     return FlowSolver(cfg, [body]).advance(0.002, [body], measure_added_mass=True).added_mass["c"]
@@ -27,7 +28,7 @@ def test_operator_is_the_flow_s_response_to_a_velocity_change():
     """The operator of an advance equals the added mass measured the long way: full advances of copies of
     the solver with each velocity stepped by 1e-3, M_a[:, j] = -(F(v + d e_j) - F(v)) dt / d."""
     cfg = FlowConfig(length=3.0, height=1.5, cells_x=60, cells_z=30, water_level=0.8, front="wall")
-    body = RigidBody("box", np.array([(-0.3, -0.2), (0.3, -0.2), (0.3, 0.2), (-0.3, 0.2)]), (1.5, 0.8, 0.0))
+    body = ImmersedBody("box", np.array([(-0.3, -0.2), (0.3, -0.2), (0.3, 0.2), (-0.3, 0.2)]), (1.5, 0.8, 0.0))
     s = FlowSolver(cfg, [body])
     for _ in range(5):
         s.advance(0.01, [body])

@@ -104,18 +104,20 @@ def test_bounds_from_the_scenario():
     p = SCHEMA.validate({"substrate.angle_deg": 25.0, "init.hull_position_m": [-10.0, 0.0, 1.7]})
     # Dry: 5 mph, a fall from the 3 m ramp top to the ground, the wheels at 500 rpm.
     expected = 5 * 0.44704 + np.sqrt(2 * 9.81 * 3.0) + 500 * 2 * np.pi / 60 * 0.672
-    assert dv.speed_scale(p) == pytest.approx(expected, rel=1e-12)
-    wet = SCHEMA.validate({**p, "flow.enabled": True})
-    open_water = OpenWater.from_params(wet, wet["flow.water.viscosity"] / wet["flow.water.density"])
+    dry = dv.DivergenceConfig.from_params(p)
+    assert dv.speed_scale(dry) == pytest.approx(expected, rel=1e-12)
+    wp = SCHEMA.validate({**p, "flow.enabled": True})
+    wet = dv.DivergenceConfig.from_params(wp)
+    open_water = OpenWater.from_params(wp, wp["flow.water.viscosity"] / wp["flow.water.density"])
     v_prop = dv.speed_scale(wet) - (5 * 0.44704 + np.sqrt(2 * 9.81 * 8.0) + 500 * 2 * np.pi / 60 * 0.672)
     n, d = 2000 / 60, 0.45
     assert open_water.kt(v_prop / (n * d)) == pytest.approx(0.0, abs=1e-9)  # the propeller's zero-thrust speed
     assert 8.0 < v_prop < 16.0  # J_0 ~ 0.5-1 for a B4-70 at P/D 0.8
-    limits = dv.Limits.from_params(p)
+    limits = dv.Limits.of(dry)
     weight = 30000.0 * 9.81
     assert limits.force == pytest.approx(p["divergence.load_factor"] * weight, rel=1e-12)
     assert limits.torque == pytest.approx(limits.force * np.hypot(np.hypot(2.4, 1.35), 1.1808), rel=1e-12)
-    assert dv.Limits.from_params(wet).torque == pytest.approx(limits.force * 3.9, rel=1e-12)  # half the hull
+    assert dv.Limits.of(wet).torque == pytest.approx(limits.force * 3.9, rel=1e-12)  # half the hull
 
 
 def test_the_flow_node_quantities_name_the_wheel_and_the_component():
@@ -128,13 +130,13 @@ def test_the_flow_node_quantities_name_the_wheel_and_the_component():
                 "wheel_spin_rate": np.zeros(n)}
         return VehicleLoads(stamp_ns=0, step=0, **{**zero, **given})
 
-    det = dv.DivergenceDetector(dv.Limits.from_params(p))
+    det = dv.DivergenceDetector(dv.Limits.of(dv.DivergenceConfig.from_params(p)))
     assert det.check(0, bodies, loads(), None) is None  # the Table 1 vehicle at rest height, 5 mph
     suspension = np.zeros((n, 2))
     suspension[3] = [0.0, np.nan]
     reason = det.check(7, bodies, loads(suspension_force=suspension), None)
     assert reason == "step 7: wheel 3 suspension force is not finite ([ 0. nan])"
-    det = dv.DivergenceDetector(dv.Limits.from_params(p))
+    det = dv.DivergenceDetector(dv.Limits.of(dv.DivergenceConfig.from_params(p)))
     for k in range(p["divergence.flip_steps"] + 1):
         suspension = np.zeros((n, 2))
         suspension[2, 1] = 1e4 * (-2.0) ** k  # along the hull's z axis

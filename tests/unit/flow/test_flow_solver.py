@@ -3,10 +3,12 @@
 import numpy as np
 import pytest
 
-from egress_flow.flow_solver import DiscInput, FlowBlowUp, FlowConfig, FlowSolver, stable_time_step
+from egress_flow.actuator_disc import DiscInput, disc_sources
+from egress_flow.flow_config import FlowConfig, RampSpec
+from egress_flow.flow_solver import FlowBlowUp, FlowSolver, stable_time_step
 from egress_flow.fluids import Fluids
 from egress_flow.grid import Grid
-from egress_flow.immersed import RigidBody
+from egress_flow.immersed import ImmersedBody
 
 
 def _tank(front="wall", **kw):
@@ -94,6 +96,13 @@ def test_stable_time_step_limits():
     assert stable_time_step(g, 0 * u, w, 0.4, 0.0, Fluids(sigma=0.0)) == pytest.approx(0.4 * np.sqrt(0.1 / 9.81))
 
 
+def sources(s: FlowSolver, discs):
+    """The discs' force densities and results in the solver's present flow."""
+    g = s.grid
+    return disc_sources(g, [g.face_coords(a) for a in range(2)], s.alpha, s.u, s.w, discs, s.config.advance_ahead,
+                        s.config.advance_height)
+
+
 def test_disc_applies_its_thrust_and_reports_wetting():
     cfg = FlowConfig(length=4.0, height=2.0, cells_x=40, cells_z=20, water_level=1.5, front="wall")
     s = FlowSolver(cfg)
@@ -104,12 +113,12 @@ def test_disc_applies_its_thrust_and_reports_wetting():
     assert r.discs[0].applied_thrust_per_span == pytest.approx(1000.0)
     assert r.discs[1].wet_fraction == pytest.approx(0.0, abs=1e-12)
     # the force density integrates to the thrust, pushing the water towards -x
-    fu, fw, _ = s._disc_sources([wet])
+    fu, fw, _ = sources(s, [wet])
     assert float(np.sum(fu)) * s.grid.cell_volume == pytest.approx(-1000.0, rel=1e-9)
     assert np.all(fw == 0.0)
     # a disc pointing down-and-forward splits it between the components
     tilted = DiscInput("t", (2.0, 0.8), (np.sqrt(0.5), -np.sqrt(0.5)), 0.05, 0.225, 1000.0)
-    fu, fw, _ = s._disc_sources([tilted])
+    fu, fw, _ = sources(s, [tilted])
     assert float(np.sum(fu)) * s.grid.cell_volume == pytest.approx(-1000.0 * np.sqrt(0.5), rel=1e-9)
     assert float(np.sum(fw)) * s.grid.cell_volume == pytest.approx(1000.0 * np.sqrt(0.5), rel=1e-9)
 
@@ -119,14 +128,14 @@ def test_advance_speed_from_the_sampled_inflow():
     s = FlowSolver(cfg)
     s.u[:] = -0.5  # water moving towards -x past a disc whose axis is +x
     d = DiscInput("d", (2.0, 0.8), (1.0, 0.0), 0.05, 0.225, 0.0, velocity=(1.0, 0.0))
-    res = s._disc_sources([d])[2][0]
+    res = sources(s, [d])[2][0]
     assert res.inflow_velocity == pytest.approx(-0.5)
     assert res.advance_speed == pytest.approx(1.5)
 
 
 def test_floating_body_in_still_water_feels_its_buoyancy():
     cfg = FlowConfig(length=3.0, height=1.5, cells_x=60, cells_z=30, water_level=0.8, front="wall")
-    body = RigidBody("box", np.array([(-0.3, -0.2), (0.3, -0.2), (0.3, 0.2), (-0.3, 0.2)]), (1.5, 0.8, 0.0))
+    body = ImmersedBody("box", np.array([(-0.3, -0.2), (0.3, -0.2), (0.3, 0.2), (-0.3, 0.2)]), (1.5, 0.8, 0.0))
     s = FlowSolver(cfg, [body])
     for _ in range(5):  # the first steps settle the mixed cells of the penalised band
         r = s.advance(0.01, [body])
@@ -201,7 +210,6 @@ def test_damping_zones_absorb_motion_but_not_rest():
 
 def test_still_water_with_the_ramp_stays_still():
     """The penalised ramp plate crossing the free surface holds the rest state (outlet front)."""
-    from egress_flow.flow_solver import RampSpec
 
     cfg = FlowConfig(length=12.0, height=4.0, cells_x=48, cells_z=16, water_level=2.5,
                      ramp=RampSpec(6.0, 1.0, 25.0, 2.0, 0.4))
@@ -215,7 +223,6 @@ def test_still_water_with_the_ramp_stays_still():
 
 
 def test_thin_ramp_is_refused():
-    from egress_flow.flow_solver import RampSpec
 
     with pytest.raises(ValueError, match="ramp.thickness"):
         FlowConfig(length=12.0, height=4.0, cells_x=48, cells_z=16, water_level=2.5, ramp=RampSpec(6.0, 1.0, 25.0, 2.0, 0.2))

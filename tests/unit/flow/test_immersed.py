@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from egress_flow.grid import Grid
-from egress_flow.immersed import RigidBody, ramp_polygon, signed_distance, solid_fractions, surface_load
+from egress_flow.immersed import ImmersedBody, ramp_polygon, signed_distance, solid_fractions, surface_load
 
 SQUARE = np.array([(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)])
 
@@ -46,7 +46,7 @@ def test_archimedes_force_from_a_hydrostatic_pressure_field():
     rho, grav, eta = 1000.0, 9.81, 2.03
     X, Z = g.cell_coords()
     p = np.where(Z < eta, rho * grav * (eta - Z), 0.0)
-    body = RigidBody("box", SQUARE * 0.8, (2.0, eta, 0.0))
+    body = ImmersedBody("box", SQUARE * 0.8, (2.0, eta, 0.0))
     ld = surface_load(g, body, body.pose, p, np.zeros(g.face_shape(0)), np.zeros(g.face_shape(1)), np.zeros(g.shape))
     assert ld.fz == pytest.approx(rho * grav * 0.8 * 0.4, rel=0.02)
     assert abs(ld.fx) < 1e-6 * ld.fz and abs(ld.my) < 1e-6 * ld.fz
@@ -59,21 +59,21 @@ def test_restoring_pitch_moment_sign():
     X, Z = g.cell_coords()
     p = np.where(Z < eta, rho * grav * (eta - Z), 0.0)
     long_box = np.array([(-1.0, -0.2), (1.0, -0.2), (1.0, 0.2), (-1.0, 0.2)])
-    body = RigidBody("box", long_box, (2.0, eta, 0.1))
+    body = ImmersedBody("box", long_box, (2.0, eta, 0.1))
     ld = surface_load(g, body, body.pose, p, np.zeros(g.face_shape(0)), np.zeros(g.face_shape(1)), np.zeros(g.shape))
     assert ld.my < 0.0
 
 
 def test_rigid_point_velocity_and_pose():
-    body = RigidBody("b", SQUARE, (1.0, 2.0, 0.0), (0.5, 0.0, 2.0))
+    body = ImmersedBody("b", SQUARE, (1.0, 2.0, 0.0), (0.5, 0.0, 2.0))
     u, w = body.point_velocity(np.array([2.0]), np.array([2.0]))  # a point 1 m ahead
     assert (u[0], w[0]) == pytest.approx((0.5, -2.0))  # q > 0 pitches the bow down
-    rotated = RigidBody("b", np.array([(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0)]), (0.0, 0.0, np.pi / 2)).world_polygon()
+    rotated = ImmersedBody("b", np.array([(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0)]), (0.0, 0.0, np.pi / 2)).world_polygon()
     assert tuple(rotated[0]) == pytest.approx((0.0, -1.0), abs=1e-12)
 
 
 def test_bad_body():
     with pytest.raises(ValueError, match="polygon"):
-        RigidBody("b", np.zeros((2, 2)), (0.0, 0.0, 0.0))
+        ImmersedBody("b", np.zeros((2, 2)), (0.0, 0.0, 0.0))
     with pytest.raises(ValueError, match="pose"):
-        RigidBody("b", SQUARE, (0.0, float("nan"), 0.0))
+        ImmersedBody("b", SQUARE, (0.0, float("nan"), 0.0))

@@ -1,11 +1,12 @@
 """A floating box pulled up out of the water through the production coupling: flow advance with its
-added-mass operator, then the rigid-body core's implicit added-mass correction (as ``Water`` and the flow
+added-mass operator, then the rigid-body core's implicit added-mass correction (as ``VehicleFlowCoupling`` and the flow
 node do), checked for a smooth exit."""
 
 import numpy as np
 
-from egress_flow.flow_solver import FlowConfig, FlowSolver
-from egress_flow.immersed import RigidBody
+from egress_flow.flow_config import FlowConfig
+from egress_flow.flow_solver import FlowSolver
+from egress_flow.immersed import ImmersedBody
 from egress_flow.rigid_body import Loads, VehicleBodies
 from egress_flow.validation.floating_box import B, BEACH, BEACH_RATE, DEPTH, TANK_HEIGHT, TANK_LENGTH
 
@@ -22,8 +23,8 @@ def _pull_out() -> tuple[np.ndarray, float]:
     body = VehicleBodies(m, np.full(3, m * B * B / 6), gravity=(0.0, 0.0, -g))
     body.set_state([TANK_LENGTH / 2, 0.0, DEPTH], [1.0, 0.0, 0.0, 0.0], np.zeros(3), np.zeros(3))  # at its draft B/2
 
-    def immersed() -> RigidBody:
-        return RigidBody("box", poly, (body.x[0], body.x[2], 0.0), (body.u[0], body.u[2], body.u[4]))
+    def immersed() -> ImmersedBody:
+        return ImmersedBody("box", poly, (body.x[0], body.x[2], 0.0), (body.u[0], body.u[2], body.u[4]))
 
     solver = FlowSolver(cfg, [immersed()])
     for _ in range(40):  # the still water settles around the floating box

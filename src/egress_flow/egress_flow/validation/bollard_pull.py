@@ -33,7 +33,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..flow_solver import DiscInput, FlowConfig, FlowSolver
+from ..actuator_disc import DiscInput
+from ..flow_config import FlowConfig
+from ..flow_solver import FlowSolver
 from ..propeller import OpenWater
 from .common import figure, prepare, save, write_csv, write_json
 

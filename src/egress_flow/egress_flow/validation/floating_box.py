@@ -39,8 +39,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..flow_solver import FlowBlowUp, FlowConfig, FlowSolver
-from ..immersed import RigidBody
+from ..flow_config import FlowConfig
+from ..flow_solver import FlowBlowUp, FlowSolver
+from ..immersed import ImmersedBody
 from .common import figure, prepare, save, write_csv, write_json
 
 B = 0.4
@@ -52,11 +53,11 @@ DEPTH = 2.0 * B
 TANK_HEIGHT = 3.0 * B
 
 
-def box(z: float, w: float) -> RigidBody:
+def box(z: float, w: float) -> ImmersedBody:
     """The box with its reference point at its centre, at height z moving at heave speed w."""
     h = 0.5 * B
     poly = np.array([(-h, -h), (h, -h), (h, h), (-h, h)])
-    return RigidBody("box", poly, (0.5 * TANK_LENGTH, z, 0.0), (0.0, w, 0.0))
+    return ImmersedBody("box", poly, (0.5 * TANK_LENGTH, z, 0.0), (0.0, w, 0.0))
 
 
 def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float = 0.005, explicit: bool = False,

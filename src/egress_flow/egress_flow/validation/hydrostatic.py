@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..flow_solver import FlowConfig, FlowSolver
+from ..flow_config import FlowConfig
+from ..flow_solver import FlowSolver
 from .common import figure, prepare, save, write_csv, write_json
 
 TANK = 1.0

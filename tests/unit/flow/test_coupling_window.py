@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from egress_flow.rigid_body import VehicleBodies, quat_about_axis
-from egress_flow.water import Water
+from egress_flow.coupling import CouplingConfig, VehicleFlowCoupling
 from egress_msgs_py.params import SCHEMA, read_scenario
 
 WINDOW = 3
@@ -21,7 +21,7 @@ def afloat():
     values.update({"flow.window_steps": WINDOW, "init.speed_mps": 0.0})
     p = SCHEMA.validate(values)
     bodies = VehicleBodies.from_params(p)
-    return p, bodies, Water(p, bodies)
+    return p, bodies, VehicleFlowCoupling(CouplingConfig.from_params(p), bodies)
 
 
 def test_the_flow_advances_once_per_window_and_its_hull_load_is_held(afloat):
@@ -84,7 +84,7 @@ def test_shaft_torques_react_on_the_hull_about_its_x_axis(hands, sense):
     values.update({"propeller.rotation": hands, "init.speed_mps": 0.0, "init.hull_pitch_deg": -3.0})
     p = SCHEMA.validate(values)
     bodies = VehicleBodies.from_params(p)
-    water = Water(p, bodies)
+    water = VehicleFlowCoupling(CouplingConfig.from_params(p), bodies)
     rpm = p["propeller.speed_rpm"]
     out = water.advance(bodies, np.ones(2), np.full(2, rpm))
     n, d = rpm / 60.0, 2 * p["propeller.tip_radius_m"]

@@ -1,4 +1,4 @@
-"""The water around the vehicle: the flow solver coupled to the hull, the propellers and the wheels.
+"""The vehicle in the water: the flow solver coupled to the hull, the propellers and the wheels.
 
 One call per coupling step (egress paper section 4.5, flow/6DOF side). The flow itself advances
 once per window of ``flow.window_steps`` coupling steps (docs/flow.md, "Flow window"): at the
@@ -46,9 +46,11 @@ import numpy as np
 
 from egress_msgs_py.frames import pitch_of
 
-from .flow_solver import DiscInput, FlowConfig, FlowSolver, FlowStepResult
+from .actuator_disc import DiscInput
+from .flow_config import FlowConfig
+from .flow_solver import FlowSolver, FlowStepResult
 from .hull_geometry import HullShape, circle_submerged_fraction
-from .immersed import RigidBody as ImmersedBody
+from .immersed import ImmersedBody
 from .propeller import OpenWater, disc_loads
 from .rigid_body import VehicleBodies, cross
 
@@ -90,40 +92,105 @@ class _Window(NamedTuple):
     step: FlowStepResult
 
 
-class Water:
-    """The flow solver with the vehicle in it.
+@dataclass(frozen=True)
+class CouplingConfig:
+    """Settings of the coupling (SI; parameters of ``egress_msgs_py.params.flow`` and ``.core``).
+
+    Attributes:
+        flow: the flow solver's settings (the ramp plate in domain coordinates).
+        origin: world (x, z) of the flow domain's aft bottom corner (m; ``flow.domain.x0_m``, ``z0_m``).
+        hull: the hull's shape; its beam is the span the 2-D loads are scaled by.
+        wheel_radius, wheel_width: a wheel's radius and width (m).
+        wheel_drag_coefficient: C_d of a wheel's drag against the local flow.
+        open_water: the propellers' open-water characteristics.
+        prop_x, prop_z: each propeller's position in the hull frame (m).
+        hub_radius, tip_radius: the propellers' hub and tip radius (m).
+        prop_sense: per propeller +1 for a right-handed, -1 for a left-handed one (``propeller.rotation``).
+        prop_axial_length: the disc's axial thickness (m).
+        window_steps: coupling steps per flow advance (``flow.window_steps``).
+        added_mass_every_steps: coupling steps between added-mass measurements.
+        dt: the coupling step (s).
+    """
+
+    flow: FlowConfig
+    origin: tuple[float, float]
+    hull: HullShape
+    wheel_radius: float
+    wheel_width: float
+    wheel_drag_coefficient: float
+    open_water: OpenWater
+    prop_x: tuple[float, ...]
+    prop_z: tuple[float, ...]
+    hub_radius: float
+    tip_radius: float
+    prop_sense: tuple[float, ...]
+    prop_axial_length: float
+    window_steps: int
+    added_mass_every_steps: int
+    dt: float
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> CouplingConfig:
+        """Build from validated parameter values (``flow.*``, ``hull.*``, ``propeller.*``, ``vehicle.*``,
+        ``substrate.*``, ``sim.*``)."""
+        x0, z0 = p["flow.domain.x0_m"], p["flow.domain.z0_m"]
+        ramp = None
+        if p["substrate.angle_deg"] > 0.0:
+            ramp = (p["substrate.foot_x_m"] - x0, p["substrate.foot_z_m"] - z0, p["substrate.angle_deg"],
+                    p["substrate.height_m"])
+        flow = FlowConfig.from_params(p, ramp=ramp)
+        return cls(
+            flow=flow,
+            origin=(x0, z0),
+            hull=HullShape.from_params(p),
+            wheel_radius=p["vehicle.wheel_radius_m"],
+            wheel_width=p["hull.wheel_width_m"],
+            wheel_drag_coefficient=p["flow.wheel.drag_coefficient"],
+            open_water=OpenWater.from_params(p, flow.fluids.mu_water / flow.fluids.rho_water),
+            prop_x=tuple(p["propeller.x_m"]),
+            prop_z=tuple(p["propeller.z_m"]),
+            hub_radius=p["propeller.hub_radius_m"],
+            tip_radius=p["propeller.tip_radius_m"],
+            prop_sense=tuple(1.0 if hand == "right" else -1.0 for hand in p["propeller.rotation"]),
+            prop_axial_length=p["propeller.axial_length_m"],
+            window_steps=p["flow.window_steps"],
+            added_mass_every_steps=p["flow.added_mass_every_steps"],
+            dt=p["sim.dt_s"],
+        )
+
+
+class VehicleFlowCoupling:
+    """The flow solver with the vehicle in it: the hull as an immersed body, the propellers as one
+    actuator disc, the wheels' loads from the local flow.
 
     Args:
-        p: validated parameters (``flow.*``, ``hull.*``, ``propeller.*``, ``vehicle.*``, ``substrate.*``).
+        config: the settings (:meth:`CouplingConfig.from_params`).
         bodies: the rigid bodies (their initial state places the hull in the water).
     """
 
-    def __init__(self, p: Mapping[str, Any], bodies: VehicleBodies):
-        self.x0, self.z0 = p["flow.domain.x0_m"], p["flow.domain.z0_m"]
-        ramp = None
-        if p["substrate.angle_deg"] > 0.0:
-            ramp = (p["substrate.foot_x_m"] - self.x0, p["substrate.foot_z_m"] - self.z0, p["substrate.angle_deg"],
-                    p["substrate.height_m"])
-        self.config = FlowConfig.from_params(p, ramp=ramp)
+    def __init__(self, config: CouplingConfig, bodies: VehicleBodies):
+        c = config
+        self.x0, self.z0 = c.origin
+        self.config = c.flow
         self.rho = self.config.fluids.rho_water
         self.g = self.config.fluids.gravity
         self.nu = self.config.fluids.mu_water / self.rho
-        self.beam = p["hull.beam_m"]
-        self.hull = HullShape.from_params(p)
+        self.beam = c.hull.beam
+        self.hull = c.hull
         self.polygon = self.hull.polygon()
-        self.radius = p["vehicle.wheel_radius_m"]
-        self.wheel_width = p["hull.wheel_width_m"]
-        self.wheel_cd = p["flow.wheel.drag_coefficient"]
-        self.open_water = OpenWater.from_params(p, self.nu)
-        self.prop_x = np.asarray(p["propeller.x_m"], dtype=float)
-        self.prop_z = np.asarray(p["propeller.z_m"], dtype=float)
-        self.r_hub, self.r_tip = p["propeller.hub_radius_m"], p["propeller.tip_radius_m"]
+        self.radius = c.wheel_radius
+        self.wheel_width = c.wheel_width
+        self.wheel_cd = c.wheel_drag_coefficient
+        self.open_water = c.open_water
+        self.prop_x = np.asarray(c.prop_x, dtype=float)
+        self.prop_z = np.asarray(c.prop_z, dtype=float)
+        self.r_hub, self.r_tip = c.hub_radius, c.tip_radius
         self._disc_offset = np.array([self.prop_x.mean(), 0.0, self.prop_z.mean()])  # hull frame
-        self.prop_sense = np.array([1.0 if hand == "right" else -1.0 for hand in p["propeller.rotation"]])
-        self.prop_length = p["propeller.axial_length_m"]
-        self.window_steps = p["flow.window_steps"]
-        self.added_mass_every = p["flow.added_mass_every_steps"]
-        self.window = self.window_steps * p["sim.dt_s"]
+        self.prop_sense = np.array(c.prop_sense)
+        self.prop_length = c.prop_axial_length
+        self.window_steps = c.window_steps
+        self.added_mass_every = c.added_mass_every_steps
+        self.window = self.window_steps * c.dt
         self.solver = FlowSolver(self.config, [self._immersed(bodies)])
         self.added_mass = np.zeros((6, 6))
         """The hull's added mass (generalised speeds 0-5) of the last flow advance, for the loads it holds."""

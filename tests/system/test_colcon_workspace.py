@@ -39,6 +39,7 @@ def test_packages_are_installed_as_ros2_run_expects(workspace):
             assert (workspace / pkg / "lib" / pkg / exe).exists(), exe
     data = workspace / "egress_flow" / "lib" / "python3.11" / "site-packages" / "egress_flow" / "data"
     assert (data / "wageningen_b_series.csv").exists()
+    assert (data.parent / "validation" / "data" / "koshizuka_oka_1996_surge_front.csv").exists()
 
 
 def test_installed_node_refuses_a_bad_parameter_by_name(workspace):

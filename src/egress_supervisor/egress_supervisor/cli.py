@@ -96,22 +96,9 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
-    from egress_flow import validation
+    from egress_flow.validation import command
 
-    resolution = args.resolution or validation.DEFAULT_RESOLUTION.get(args.case, 0)
-    try:
-        if args.single:
-            result = validation.run(args.case, resolution, args.out)
-            report = {k: result[k] for k in ("case", "error", "passed", "reference") if k in result}
-            ok = bool(result["passed"])
-        else:
-            report = validation.convergence(args.case, resolution, args.out)
-            ok = all(report["passed"])
-    except ValueError as exc:
-        print(f"egress validate: {exc}", file=sys.stderr)
-        return launch.EXIT_BAD_INPUT
-    print(json.dumps(report, indent=2))
-    return launch.EXIT_OK if ok else launch.EXIT_FAILED
+    return command.command(args, "egress validate")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -145,10 +132,9 @@ def parser() -> argparse.ArgumentParser:
                           "extent up the ramp)")
     rep.set_defaults(func=_cmd_report)
     val = sub.add_parser("validate", help="run a validation case of the flow solver")
-    val.add_argument("case", help="hydrostatic, dam_break, floating_box or bollard_pull")
-    val.add_argument("--resolution", type=int, default=None, help="cells per characteristic length (docs/flow.md)")
-    val.add_argument("--single", action="store_true", help="one resolution only (default: N and 2N, with the order)")
-    val.add_argument("--out", type=Path, required=True, help="directory for CSV, PNG and result.json")
+    from egress_flow.validation.command import add_arguments
+
+    add_arguments(val)
     val.set_defaults(func=_cmd_validate)
     return ap
 

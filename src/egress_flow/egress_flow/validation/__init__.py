@@ -1,7 +1,7 @@
 """Validation suite of the flow solver: cases chosen by name, each against a named reference.
 
-``run(case, resolution, out)`` runs one case and writes its CSV data, a PNG plot and
-``result.json`` (error figures, the reference, the resolution and settings) into ``out``;
+``run(case, resolution, out)`` runs one case and writes its CSV data, a PNG plot, ``case.json``
+(its geometry) and ``result.json`` (error figures, the reference, the resolution and settings) into ``out``;
 ``convergence(case, resolution, out)`` runs ``resolution`` and ``2 * resolution`` and reports
 the observed order of the case's error figure, ``p = log2(e_N / e_2N)``.
 
@@ -12,24 +12,22 @@ Cases (``resolution`` meaning in brackets):
 * ``floating_box`` -- box of density 500 settles to the Archimedes draft [cells per box width];
 * ``bollard_pull`` -- disc thrust from the momentum balance vs K_T(0) rho n^2 D^4 [cells per diameter].
 
-Command line: ``python -m egress_flow.validation CASE [--resolution N] [--convergence] --out DIR``.
+Each case declares its geometry, its reference and its error figures (:class:`~.common.Case`) and
+writes its outputs through :func:`~.common.report`. Command line (:mod:`.command`):
+``egress validate CASE [--resolution N] [--single] --out DIR``, or the same arguments to
+``python -m egress_flow.validation``.
 """
 
 from __future__ import annotations
 
+import importlib
 import math
 from pathlib import Path
-from typing import Callable
 
-from . import bollard_pull, dam_break, floating_box, hydrostatic
 from .common import write_json
 
-CASES: dict[str, Callable[..., dict]] = {
-    "hydrostatic": hydrostatic.run_case,
-    "dam_break": dam_break.run_case,
-    "floating_box": floating_box.run_case,
-    "bollard_pull": bollard_pull.run_case,
-}
+CASES = ("hydrostatic", "dam_break", "floating_box", "bollard_pull")
+"""The cases, each the module of its name (imported when it runs: the command line needs only the names)."""
 
 DEFAULT_RESOLUTION = {"hydrostatic": 20, "dam_break": 16, "floating_box": 10, "bollard_pull": 8}
 """Resolution of each case when none is given (the coarser of the two runs of docs/flow.md)."""
@@ -48,7 +46,7 @@ def _check(case: str, resolution: int) -> None:
 def run(case: str, resolution: int, out: Path) -> dict:
     """Run one validation case at ``resolution`` and write its outputs into ``out``; returns result.json's content."""
     _check(case, resolution)
-    return CASES[case](resolution, Path(out))
+    return importlib.import_module(f"{__name__}.{case}").run_case(resolution, Path(out))
 
 
 def observed_order(e_coarse: float, e_fine: float, ratio: float = 2.0) -> float | None:

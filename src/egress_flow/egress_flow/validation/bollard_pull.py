@@ -22,7 +22,7 @@ left the volume through its aft face.  A second figure, free of any control surf
 the budget of the whole closed tank, the pressure force on its end walls less the rate of its
 total x-momentum (the shear on the floor and lid is left out; it is small over 0.6 s), whose
 late mean tests the scheme's momentum conservation.  Reference: the thrust the disc was loaded with,
-K_T(0) rho n^2 D^4 / D; requirement (issue 4): within 5 %.  ``resolution`` = cells per disc
+K_T(0) rho n^2 D^4 / D; requirement: within 5 %.  ``resolution`` = cells per disc
 diameter D.
 """
 
@@ -37,12 +37,23 @@ from ..actuator_disc import DiscInput
 from ..flow_config import FlowConfig
 from ..flow_solver import FlowSolver
 from ..propeller import OpenWater
-from .common import figure, prepare, save, write_csv, write_json
+from .common import Case, Measured, report
 
 D = 0.45
 R_HUB = 0.05
 RPM = 2000.0
 P_D, AE_A0, BLADES = 0.8, 0.70, 4
+LENGTH, DEPTH, AIR = 12 * D, 8 * D, 1 * D
+CENTRE = (8 * D, DEPTH - 4 * D)
+
+CASE = Case(
+    name="bollard_pull",
+    geometry={"disc_diameter_m": D, "hub_radius_m": R_HUB, "tank_length_m": LENGTH, "water_depth_m": DEPTH,
+              "air_m": AIR, "disc_centre_m": CENTRE},
+    reference="K_T(0) rho n^2 D^4 (Wageningen B4-70, P/D 0.8, Oosterveld & van Oossanen 1975) per unit span D",
+    resolution_meaning="cells per disc diameter D = 0.45 m",
+    requirements={"thrust_rel_error": 0.05},
+)
 
 
 def momentum_budget(solver: FlowSolver, box: tuple[int, int, int, int]) -> tuple[float, float]:
@@ -96,20 +107,17 @@ def tank_budget(solver: FlowSolver) -> tuple[float, float]:
 
 def run_case(resolution: int, out: Path, duration: float = 0.6, dt_couple: float = 0.002) -> dict:
     """Run the disc from rest; write thrust.csv, bollard_pull.png and result.json."""
-    out = prepare(out)
-    length, depth, air = 12 * D, 8 * D, 1 * D
     n_x, n_z = 12 * resolution, 9 * resolution
-    cfg = FlowConfig(length=length, height=depth + air, cells_x=n_x, cells_z=n_z, water_level=depth, front="wall")
+    cfg = FlowConfig(length=LENGTH, height=DEPTH + AIR, cells_x=n_x, cells_z=n_z, water_level=DEPTH, front="wall")
     solver = FlowSolver(cfg)
     f = cfg.fluids
     n = RPM / 60.0
     kt0 = float(OpenWater(P_D, AE_A0, BLADES).kt(0.0))
     thrust_3d = kt0 * f.rho_water * n**2 * D**4
     t_span = thrust_3d / D
-    centre = (8 * D, depth - 4 * D)
-    disc = DiscInput("bollard", centre, (1.0, 0.0), R_HUB, 0.5 * D, t_span, thickness=0.1)
+    disc = DiscInput("bollard", CENTRE, (1.0, 0.0), R_HUB, 0.5 * D, t_span, thickness=0.1)
     g = solver.grid
-    i_c, k_c = g.cell_index(centre)
+    i_c, k_c = g.cell_index(CENTRE)
     box = (i_c - 3 * resolution, i_c + 3 * resolution + 1, k_c - 2 * resolution, k_c + 2 * resolution + 1)
     ts, measured, applied, inflow, tank = [], [], [], [], []
     P_prev, _ = momentum_budget(solver, box)
@@ -134,31 +142,28 @@ def run_case(resolution: int, out: Path, duration: float = 0.6, dt_couple: float
     t_meas = float(np.mean(m_a[late]))
     err = abs(t_meas - t_span) / t_span
     tank_err = float(np.mean(np.array(tank)[late])) / t_span - 1.0
-    write_csv(out / "thrust.csv", ["t_s", "thrust_measured_Npm", "thrust_applied_Npm", "inflow_mps"], [ts_a, m_a, applied, inflow])
-    fig, ax = figure()
-    ax.plot(ts_a, m_a / 1e3, lw=0.8, label="from the control-volume momentum balance")
-    ax.axhline(t_span / 1e3, color="k", ls="--", label="K_T(0) rho n^2 D^4 / D")
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("thrust per unit span (kN/m)")
-    ax.set_title(f"bollard pull: late mean {t_meas / 1e3:.2f} kN/m, error {100 * err:.2f} %")
-    ax.legend()
-    save(fig, out / "bollard_pull.png")
-    result = {
-        "case": "bollard_pull",
-        "reference": "K_T(0) rho n^2 D^4 (Wageningen B4-70, P/D 0.8, Oosterveld & van Oossanen 1975) per unit span D",
-        "resolution": resolution,
-        "resolution_meaning": "cells per disc diameter D = 0.45 m",
-        "settings": {"duration_s": duration, "coupling_step_s": dt_couple, "rpm": RPM, "kt0": kt0,
-                     "thrust_3d_N": thrust_3d, "span_m": D, "control_volume_cells": box, "cfl": cfg.cfl},
-        "errors": {"thrust_rel_error": err,
-                   "instantaneous_rel_error_range": [float(np.min(m_a[late]) / t_span - 1.0), float(np.max(m_a[late]) / t_span - 1.0)],
-                   "tank_budget_rel_error": tank_err},
-        "error": err,
-        "requirements": {"thrust_rel_error": 0.05},
-        "passed": bool(err < 0.05),
-        "thrust_measured_Npm": t_meas,
-        "thrust_applied_Npm": t_span,
-        "wall_time_s": wall,
-    }
-    write_json(out / "result.json", result)
-    return result
+    errors = {"thrust_rel_error": err,
+              "instantaneous_rel_error_range": [float(np.min(m_a[late]) / t_span - 1.0),
+                                                float(np.max(m_a[late]) / t_span - 1.0)],
+              "tank_budget_rel_error": tank_err}
+
+    def draw(ax) -> None:
+        ax.plot(ts_a, m_a / 1e3, lw=0.8, label="from the control-volume momentum balance")
+        ax.axhline(t_span / 1e3, color="k", ls="--", label="K_T(0) rho n^2 D^4 / D")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("thrust per unit span (kN/m)")
+        ax.set_title(f"bollard pull: late mean {t_meas / 1e3:.2f} kN/m, error {100 * err:.2f} %")
+
+    return report(CASE, Measured(
+        resolution=resolution,
+        settings={"duration_s": duration, "coupling_step_s": dt_couple, "rpm": RPM, "kt0": kt0,
+                  "thrust_3d_N": thrust_3d, "span_m": D, "control_volume_cells": box, "cfl": cfg.cfl},
+        errors=errors,
+        error=err,
+        passed=CASE.meets(errors),
+        wall_time_s=wall,
+        tables={"thrust.csv": (["t_s", "thrust_measured_Npm", "thrust_applied_Npm", "inflow_mps"],
+                               [ts_a, m_a, applied, inflow])},
+        draw=draw,
+        extra={"thrust_measured_Npm": t_meas, "thrust_applied_Npm": t_span},
+    ), out)

@@ -27,7 +27,7 @@ advance measures from its own projection (``FlowStepResult.added_mass``,
 instability).
 
 Reference: Archimedes, d = B rho_b / rho_w relative to the still level far from the box
-(here the mean free surface at the tank walls).  Requirement (issue 4): the mean draft over
+(here the mean free surface at the tank walls).  Requirement: the mean draft over
 the last quarter of the run within 1 %; "settled" is checked too: the heave amplitude over
 that quarter below 1 % of the draft.  ``resolution`` = cells across the box width B.
 """
@@ -42,7 +42,7 @@ import numpy as np
 from ..flow_config import FlowConfig
 from ..flow_solver import FlowBlowUp, FlowSolver
 from ..immersed import ImmersedBody
-from .common import figure, prepare, save, write_csv, write_json
+from .common import Case, Measured, report
 
 B = 0.4
 RHO_BOX = 500.0
@@ -51,6 +51,15 @@ BEACH = 4.0 * B
 BEACH_RATE = 10.0
 DEPTH = 2.0 * B
 TANK_HEIGHT = 3.0 * B
+
+CASE = Case(
+    name="floating_box",
+    geometry={"box_side_m": B, "tank_length_m": TANK_LENGTH, "tank_height_m": TANK_HEIGHT, "water_depth_m": DEPTH,
+              "damping_zone_m": BEACH},
+    reference="Archimedes: draft = B rho_box / rho_water",
+    resolution_meaning="cells across the box width B = 0.4 m",
+    requirements={"draft_rel_error": 0.01, "final_amplitude_over_draft": 0.01},
+)
 
 
 def box(z: float, w: float) -> ImmersedBody:
@@ -69,7 +78,6 @@ def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float
     bottom wall instead (fully submerged, where the squeezed gap multiplies its heave added mass), to rise
     through the water and the free surface before it settles.
     """
-    out = prepare(out)
     cfg = FlowConfig(length=TANK_LENGTH, height=TANK_HEIGHT, cells_x=12 * resolution, cells_z=3 * resolution,
                      water_level=DEPTH, front="wall",
                      damping_zones=(BEACH, BEACH), damping_rate=BEACH_RATE)
@@ -115,31 +123,26 @@ def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float
     mean_draft = float(np.mean(d_a[tail]))
     err = abs(mean_draft - d_eq) / d_eq
     amp = float(np.max(np.abs(d_a[tail] - mean_draft)))
-    write_csv(out / "heave.csv", ["t_s", "draft_m", "z_m", "fz_Npm", "added_mass_kgpm"], [ts_a, d_a, zs, forces, added])
-    fig, ax = figure()
-    ax.plot(ts_a, d_a, label=f"flow solver ({resolution} cells per B)")
-    ax.axhline(d_eq, color="k", ls="--", label="Archimedes draft")
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("draft (m)")
-    ax.set_title(f"floating box: mean draft error {100 * err:.2f} % (m_a* {min(added):.0f}-{max(added):.0f} kg/m)")
-    ax.legend()
-    save(fig, out / "floating_box.png")
-    result = {
-        "case": "floating_box",
-        "reference": "Archimedes: draft = B rho_box / rho_water",
-        "resolution": resolution,
-        "resolution_meaning": "cells across the box width B = 0.4 m",
-        "settings": {"duration_s": duration, "coupling_step_s": dt_couple, "box_density": box_density, "initial_draft_m": d0,
-                     "tank_length_m": TANK_LENGTH, "damping_zone_m": BEACH, "damping_rate_per_s": BEACH_RATE,
-                     "release_gap_cells": release_gap_cells, "explicit": explicit, "cfl": cfg.cfl},
-        "added_mass_kgpm": {"first": added[0], "last": added[-1], "min": min(added), "max": max(added)},
-        "errors": {"draft_rel_error": err, "final_amplitude_m": amp, "diverged": diverged},
-        "error": err,
-        "requirements": {"draft_rel_error": 0.01, "final_amplitude_over_draft": 0.01},
-        "passed": bool(err < 0.01 and amp < 0.01 * d_eq and not diverged),
-        "mean_draft_m": mean_draft,
-        "archimedes_draft_m": d_eq,
-        "wall_time_s": wall,
-    }
-    write_json(out / "result.json", result)
-    return result
+
+    def draw(ax) -> None:
+        ax.plot(ts_a, d_a, label=f"flow solver ({resolution} cells per B)")
+        ax.axhline(d_eq, color="k", ls="--", label="Archimedes draft")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("draft (m)")
+        ax.set_title(f"floating box: mean draft error {100 * err:.2f} % (m_a* {min(added):.0f}-{max(added):.0f} kg/m)")
+
+    req = CASE.requirements
+    return report(CASE, Measured(
+        resolution=resolution,
+        settings={"duration_s": duration, "coupling_step_s": dt_couple, "box_density": box_density, "initial_draft_m": d0,
+                  "damping_rate_per_s": BEACH_RATE, "release_gap_cells": release_gap_cells, "explicit": explicit,
+                  "cfl": cfg.cfl},
+        errors={"draft_rel_error": err, "final_amplitude_m": amp, "diverged": diverged},
+        error=err,
+        passed=err < req["draft_rel_error"] and amp < req["final_amplitude_over_draft"] * d_eq and not diverged,
+        wall_time_s=wall,
+        tables={"heave.csv": (["t_s", "draft_m", "z_m", "fz_Npm", "added_mass_kgpm"], [ts_a, d_a, zs, forces, added])},
+        draw=draw,
+        extra={"added_mass_kgpm": {"first": added[0], "last": added[-1], "min": min(added), "max": max(added)},
+               "mean_draft_m": mean_draft, "archimedes_draft_m": d_eq},
+    ), out)

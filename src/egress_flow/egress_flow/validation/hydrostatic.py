@@ -3,7 +3,7 @@
 Closed tank 1 m x 1 m (walls all round, vented to p = 0 at the top), water to z = 0.537 m
 (a level inside a cell, so the interface cell is mixed), fluids of Table 1, turbulence and
 surface tension on.  Reference: the analytic rest state, u = 0 and p = p_top + rho g (depth)
-(air column above included).  Requirements (issue 4): peak speed below 1e-3 m/s over 10 s;
+(air column above included).  Requirements: peak speed below 1e-3 m/s over 10 s;
 pressure within 1 % of hydrostatic.  ``resolution`` = cells per metre (the tank side).
 """
 
@@ -16,15 +16,22 @@ import numpy as np
 
 from ..flow_config import FlowConfig
 from ..flow_solver import FlowSolver
-from .common import figure, prepare, save, write_csv, write_json
+from .common import Case, Measured, report
 
 TANK = 1.0
 LEVEL = 0.537
 
+CASE = Case(
+    name="hydrostatic",
+    geometry={"tank_length_m": TANK, "tank_height_m": TANK, "water_level_m": LEVEL},
+    reference="analytic rest state: u = 0, p = rho g depth (closed tank vented to p = 0 at the top)",
+    resolution_meaning="cells per metre of the 1 m x 1 m tank",
+    requirements={"max_speed_mps": 1e-3, "pressure_rel_error": 0.01, "volume_drift": 1e-3},
+)
+
 
 def run_case(resolution: int, out: Path, duration: float = 10.0, dt_couple: float = 0.05) -> dict:
     """Run the still tank for ``duration`` s and write velocity.csv, pressure.csv, hydrostatic.png, result.json."""
-    out = prepare(out)
     cfg = FlowConfig(length=TANK, height=TANK, cells_x=resolution, cells_z=resolution, water_level=LEVEL, front="wall")
     solver = FlowSolver(cfg)
     f = cfg.fluids
@@ -50,28 +57,24 @@ def run_case(resolution: int, out: Path, duration: float = 10.0, dt_couple: floa
     p_ref = f.rho_water * f.gravity * LEVEL
     p_err = float(np.max(np.abs(p - p_exact)[water]) / p_ref)
     v_max = float(max(v_hist))
-    write_csv(out / "velocity.csv", ["t_s", "max_speed_mps"], [t_hist, v_hist])
-    write_csv(out / "pressure.csv", ["z_m", "p_Pa", "p_exact_Pa"], [zc, p, p_exact])
-    fig, ax = figure()
-    ax.plot(p_exact, zc, "k-", label="hydrostatic")
-    ax.plot(p, zc, "o", ms=3, label=f"flow solver ({resolution} cells/m)")
-    ax.set_xlabel("pressure (Pa)")
-    ax.set_ylabel("z (m)")
-    ax.set_title(f"still tank after {duration:g} s: peak speed {v_max:.1e} m/s, p error {100 * p_err:.3f} %")
-    ax.legend()
-    save(fig, out / "hydrostatic.png")
-    result = {
-        "case": "hydrostatic",
-        "reference": "analytic rest state: u = 0, p = rho g depth (closed tank vented to p = 0 at the top)",
-        "resolution": resolution,
-        "resolution_meaning": "cells per metre of the 1 m x 1 m tank",
-        "settings": {"duration_s": duration, "coupling_step_s": dt_couple, "water_level_m": LEVEL, "cfl": cfg.cfl,
-                     "turbulence": cfg.turbulence, "surface_tension": cfg.surface_tension},
-        "errors": {"max_speed_mps": v_max, "pressure_rel_error": p_err, "volume_drift": drift},
-        "error": p_err,
-        "requirements": {"max_speed_mps": 1e-3, "pressure_rel_error": 0.01, "volume_drift": 1e-3},
-        "passed": bool(v_max < 1e-3 and p_err < 0.01 and drift < 1e-3),
-        "wall_time_s": wall,
-    }
-    write_json(out / "result.json", result)
-    return result
+    errors = {"max_speed_mps": v_max, "pressure_rel_error": p_err, "volume_drift": drift}
+
+    def draw(ax) -> None:
+        ax.plot(p_exact, zc, "k-", label="hydrostatic")
+        ax.plot(p, zc, "o", ms=3, label=f"flow solver ({resolution} cells/m)")
+        ax.set_xlabel("pressure (Pa)")
+        ax.set_ylabel("z (m)")
+        ax.set_title(f"still tank after {duration:g} s: peak speed {v_max:.1e} m/s, p error {100 * p_err:.3f} %")
+
+    return report(CASE, Measured(
+        resolution=resolution,
+        settings={"duration_s": duration, "coupling_step_s": dt_couple, "cfl": cfg.cfl,
+                  "turbulence": cfg.turbulence, "surface_tension": cfg.surface_tension},
+        errors=errors,
+        error=p_err,
+        passed=CASE.meets(errors),
+        wall_time_s=wall,
+        tables={"velocity.csv": (["t_s", "max_speed_mps"], [t_hist, v_hist]),
+                "pressure.csv": (["z_m", "p_Pa", "p_exact_Pa"], [zc, p, p_exact])},
+        draw=draw,
+    ), out)

@@ -1,0 +1,52 @@
+"""The validation command line, one for both entries: ``egress validate`` and ``python -m egress_flow.validation``.
+
+``CASE [--resolution N] [--single] --out DIR``: runs the case at N and 2N cells and reports the observed
+order (``--single``: at N only); N defaults to the case's :data:`~egress_flow.validation.DEFAULT_RESOLUTION`.
+Prints the report as JSON. Exit codes as ``egress run``'s: 0 passed, 1 a run missed its requirements,
+2 bad input (one line on stderr).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from . import CASES, DEFAULT_RESOLUTION, convergence, run
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+def add_arguments(ap: argparse.ArgumentParser) -> None:
+    """The command's arguments, on ``ap``."""
+    ap.add_argument("case", help=", ".join(CASES))
+    ap.add_argument("--resolution", type=int, default=None, help="cells per characteristic length (docs/flow.md)")
+    ap.add_argument("--single", action="store_true", help="one resolution only (default: N and 2N, with the order)")
+    ap.add_argument("--out", type=Path, required=True, help="directory for CSV, PNG and result.json")
+
+
+def command(args: argparse.Namespace, prog: str) -> int:
+    """Run the command for parsed arguments; ``prog`` names it in the error line. Returns the exit code."""
+    resolution = DEFAULT_RESOLUTION.get(args.case, 0) if args.resolution is None else args.resolution
+    try:
+        if args.single:
+            result = run(args.case, resolution, args.out)
+            report = {k: result[k] for k in ("case", "error", "passed", "reference")}
+            ok = bool(result["passed"])
+        else:
+            report = convergence(args.case, resolution, args.out)
+            ok = all(report["passed"])
+    except ValueError as exc:
+        print(f"{prog}: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(json.dumps(report, indent=2))
+    return EXIT_OK if ok else EXIT_FAILED
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m egress_flow.validation``."""
+    prog = "python -m egress_flow.validation"
+    ap = argparse.ArgumentParser(prog=prog, description="flow-solver validation cases")
+    add_arguments(ap)
+    return command(ap.parse_args(argv), prog)

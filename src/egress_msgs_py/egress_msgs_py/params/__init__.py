@@ -8,7 +8,7 @@ or the engineering reasoning when the papers do not give it).
 Subsystem tables live in sibling modules (``core``, ``wong``, ``flow``); this
 module gathers them into :data:`SCHEMA` and validates values against it.
 Nodes declare their parameters from the schema with ROS descriptors (see
-``egress_msgs_py.ros_params``), and the ``egress`` CLI validates a whole
+``egress_msgs_py.ros_node``), and the ``egress`` CLI validates a whole
 scenario file against it before anything starts.
 """
 

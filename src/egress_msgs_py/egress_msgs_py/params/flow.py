@@ -111,8 +111,6 @@ PARAMS += [
           ("flow",), min=0.001, max=5.0),
     Param("propeller.x_m", "double_array", [_PROP_X, _PROP_X], "m", "disc centre x in the hull frame (port, starboard)",
           _T1 + ": -3733.4 mm from the datum", ("flow", "vehicle"), min=-50.0, max=50.0, length=2),
-    Param("propeller.y_m", "double_array", [1.1875, -1.1875], "m", "disc centre y in the hull frame (port, starboard)",
-          _T1 + ": +-1187.5 mm", ("flow", "vehicle"), min=-50.0, max=50.0, length=2),
     Param("propeller.z_m", "double_array", [_PROP_Z, _PROP_Z], "m", "disc centre z in the hull frame (port, starboard)",
           _T1 + ": -450 mm from the datum, which is 73.6 mm above the hull CG", ("flow", "vehicle"),
           min=-50.0, max=50.0, length=2),
@@ -129,7 +127,8 @@ PARAMS += [
     # ---------------------------------------------------------------- hull (prismatic side profile)
     Param("hull.length_m", "double", 7.8, "m", "overall hull length, transom to bow face",
           "not in the paper: the transom 4.0 m aft of the CG puts the propellers (x = -3.73 m) under a raked stern "
-          "overhang, the bow 3.8 m ahead clears the front wheels (x = 1.81 m, R_w 0.672 m); trims 0.8 deg bow up",
+          "overhang, the bow 3.8 m ahead is 0.73 m ahead of the front wheels' front (x = 2.4 m, R_w 0.672 m); "
+          "trims 0.8 deg bow up",
           ("flow",), min=0.5, max=50.0),
     Param("hull.beam_m", "double", 3.0, "m", "hull beam B: the 2-D solver's span (forces per unit span x B)",
           "not in the paper: about the width of a 30 t 8x8 (track 2.7 m, wheels in flooded wells); with the Table 1 "
@@ -162,7 +161,7 @@ PARAMS += [
           "displace 4.54 m^3, 15 % of the 30 m^3 the vehicle needs", ("flow",), min=0.01, max=5.0),
 
     # ======================================================================== coupling (flow node)
-    # Block owned by the flow node's coupling of the water to the bodies (egress_flow.water).
+    # Block owned by the flow node's coupling of the water to the bodies (egress_flow.coupling).
     Param("flow.enabled", "bool", False, "-", "water on: the flow solver runs around the vehicle",
           "off unless a scenario turns it on, so dry runs (and the drop test) need no flow solver", ("flow",)),
     Param("flow.domain.x0_m", "double", -30.0, "m", "world x of the flow domain's aft boundary",
@@ -175,8 +174,8 @@ PARAMS += [
           "length/diameter 0.3-1; 1.0 is the middle", ("flow",), min=0.0, max=5.0),
     Param("flow.window_steps", "integer", 1, "-",
           "coupling steps per flow advance (the flow window; its hull load and thrust are held over it)",
-          "1: the flow advances within every coupling step, as issue 4 specifies; 10 swims 2.4x faster on the "
-          "default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher (docs/flow.md, 'Flow window')",
+          "1: the flow advances within every coupling step (the egress paper's coupling, section 4.5); 10 swims "
+          "2.4x faster on the default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher (docs/flow.md, 'Flow window')",
           ("flow",), min=1, max=1000),
     Param("flow.added_mass_every_steps", "integer", 1, "-",
           "coupling steps between two measurements of the hull's added-mass operator from the flow's projection "

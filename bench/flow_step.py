@@ -26,7 +26,6 @@ import dataclasses
 import time
 
 import numpy as np
-from egress_msgs_py.params import SCHEMA
 
 from egress_flow.actuator_disc import DiscInput
 from egress_flow.flow_config import FlowConfig
@@ -34,6 +33,7 @@ from egress_flow.flow_solver import FlowSolver
 from egress_flow.hull_geometry import HullShape, float_equilibrium
 from egress_flow.immersed import ImmersedBody
 from egress_flow.propeller import OpenWater
+from egress_msgs_py.params import SCHEMA
 
 DT_COUPLE = 0.002
 SPEED = 5.0 * 0.44704
@@ -108,7 +108,8 @@ def main() -> None:
     args = ap.parse_args()
     cfg = FlowConfig()
     print(f"domain {cfg.length} x {cfg.height} m, water depth {cfg.water_level} m, front {cfg.front}, CFL {cfg.cfl}, "
-          f"turbulence {cfg.turbulence} (C_s {cfg.c_s}), surface tension {cfg.surface_tension}, coupling step {DT_COUPLE * 1e3} ms")
+          f"turbulence {cfg.turbulence} (C_s {cfg.c_s}), surface tension {cfg.surface_tension}, "
+          f"coupling step {DT_COUPLE * 1e3} ms")
     body, _, thrust = hull_body(8.0, cfg.water_level)
     print(f"default hull (7.8 m, afloat at z_cg {body.pose[1] - cfg.water_level:+.3f} m, trim {body.pose[2]:+.4f} rad) "
           f"at 5 mph, one disc (r 0.225 m) at {thrust:.0f} N/m")

@@ -17,7 +17,8 @@ setup(
     zip_safe=True,
     maintainer="egress simulator team",
     maintainer_email="dev@egress-sim.invalid",
-    description="The egress contract: topics, QoS, frames and units, typed payloads on common_interfaces messages, the parameter schema.",
+    description=("The egress contract: topics, QoS, frames and units, typed payloads on common_interfaces messages, "
+                 "the parameter schema."),
     license="Apache-2.0",
     entry_points={
         "console_scripts": [

@@ -7,8 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from egress_supervisor import bag, launch
 from egress_msgs_py import topics
+from egress_supervisor import bag, launch
 
 
 @pytest.fixture(scope="module")

@@ -73,8 +73,12 @@ def test_velocity_and_water_fraction_are_block_means_at_cell_centres(flow_node):
         return np.mean([cell(a, b) for a in range(i * f, (i + 1) * f) for b in range(k * f, (k + 1) * f)])
 
     u, w, alpha = solver.u, solver.w, solver.alpha
-    centre_u = lambda a, b: 0.5 * (u[a, b] + u[a + 1, b])  # a cell's x faces
-    centre_w = lambda a, b: 0.5 * (w[a, b] + w[a, b + 1])  # a cell's z faces
+    def centre_u(a, b):  # a cell's x faces
+        return 0.5 * (u[a, b] + u[a + 1, b])
+
+    def centre_w(a, b):  # a cell's z faces
+        return 0.5 * (w[a, b] + w[a, b + 1])
+
     for name, cell in ((telemetry.VELOCITY_X, centre_u), (telemetry.VELOCITY_Z, centre_w),
                        (telemetry.ALPHA, lambda a, b: alpha[a, b])):
         expect = np.array([[block(cell, i, k) for k in range(bz)] for i in range(bx)])
@@ -85,5 +89,6 @@ def test_velocity_and_water_fraction_are_block_means_at_cell_centres(flow_node):
 def test_a_factor_larger_than_the_grid_is_refused(tmp_path, scenarios):
     prep = launch.prepare(scenarios / "swim_5mph.yaml", tmp_path, overrides={**SMALL, "flow.telemetry_downsample": 6})
     with ros_context() as ctx, pytest.raises(
-            ValueError, match=r"^flow.telemetry_downsample: down-sampling factor 6 is not allowed: expected an integer in \[1, 5\]"):
+            ValueError,
+            match=r"^flow.telemetry_downsample: down-sampling factor 6 is not allowed: expected an integer in \[1, 5\]"):
         FlowNode(overrides=prep.params, context=ctx)

@@ -103,7 +103,7 @@ def test_bag_info_command(two_parallel_runs):
     res = subprocess.run([*EGRESS, "bag", "info", str(run_dir)], capture_output=True, text=True, timeout=60)
     assert res.returncode == 0, res.stderr
     steps = json.loads((run_dir / "summary.json").read_text())["steps"]
-    assert f"/egress/body_states" in res.stdout and f"{steps}" in res.stdout
+    assert "/egress/body_states" in res.stdout and f"{steps}" in res.stdout
     assert "0.000000 .. " in res.stdout
 
 

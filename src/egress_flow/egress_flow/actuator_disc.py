@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Callable, Sequence
 
 import numpy as np
 
@@ -71,9 +71,11 @@ class DiscInput:
         if not abs(n - 1.0) < 1e-6:
             raise ValueError(f"disc {self.name!r}: axis {self.axis!r} is not allowed: expected a unit vector")
         if not 0.0 <= self.r_hub < self.r_tip:
-            raise ValueError(f"disc {self.name!r}: radii hub {self.r_hub!r} m, tip {self.r_tip!r} m are not allowed: expected 0 <= hub < tip")
+            raise ValueError(f"disc {self.name!r}: radii hub {self.r_hub!r} m, tip {self.r_tip!r} m are not allowed: "
+                             "expected 0 <= hub < tip")
         if not math.isfinite(self.thrust_per_span):
-            raise StepInputError(f"disc {self.name!r}: thrust_per_span {self.thrust_per_span!r} N/m is not allowed: expected a finite number")
+            raise StepInputError(f"disc {self.name!r}: thrust_per_span {self.thrust_per_span!r} N/m is not allowed: "
+                                 "expected a finite number")
 
     def weight(self, s: np.ndarray) -> np.ndarray:
         """Relative load per unit height at distance s from the axis (zero beyond the tip)."""
@@ -116,6 +118,12 @@ class DiscResult:
 
 
 
+
+def _zero_loading(d: DiscInput, dx: float, dz: float) -> StepInputError:
+    """The error for a disc whose loading kernel covers no face of the grid."""
+    return StepInputError(f"disc {d.name!r}: its loading is zero on the grid "
+                          f"(radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
+
 def disc_sources(grid: Grid, face_xz: Sequence[tuple[np.ndarray, np.ndarray]], alpha: np.ndarray, u: np.ndarray,
                  w: np.ndarray, discs: Sequence[DiscInput], advance_ahead: float,
                  advance_height: float) -> tuple[np.ndarray, np.ndarray, list[DiscResult]]:
@@ -152,7 +160,7 @@ def disc_sources(grid: Grid, face_xz: Sequence[tuple[np.ndarray, np.ndarray]], a
             ix = np.nonzero(np.abs(X[:, 0] - cx) <= reach)[0]
             kz = np.nonzero(np.abs(Z[0] - cz) <= reach)[0]
             if ix.size == 0 or kz.size == 0:
-                raise StepInputError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
+                raise _zero_loading(d, dx, dz)
             sel = (slice(ix[0], ix[-1] + 1), slice(kz[0], kz[-1] + 1))
             xs = X[sel].ravel()[:, None, None] + sub[None, :, None] * dx
             zs = Z[sel].ravel()[:, None, None] + sub[None, None, :] * dz
@@ -162,7 +170,7 @@ def disc_sources(grid: Grid, face_xz: Sequence[tuple[np.ndarray, np.ndarray]], a
             k = np.mean(load * kern, axis=(1, 2))
             norm = float(np.sum(k)) * g.cell_volume
             if norm <= 0:
-                raise StepInputError(f"disc {d.name!r}: its loading is zero on the grid (radius {d.r_tip} m against cells {dx:.3f} x {dz:.3f} m)")
+                raise _zero_loading(d, dx, dz)
             a_face = face_values(alpha, a)[sel].ravel()
             wet = float(np.sum(k * a_face)) * g.cell_volume / norm
             wet_num += wet * comp**2

@@ -25,7 +25,7 @@ with a mismatched added mass amplifies errors by ``(M_a - M_a*) / (M + M_a*)`` p
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

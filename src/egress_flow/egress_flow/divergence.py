@@ -32,16 +32,17 @@ the suspension force, which acts along the hull's x and z axes.
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Iterator, Mapping
+from typing import Any
 
 import numpy as np
 
 from egress_msgs_py.payloads import VehicleLoads
 
+from .coupling import WaterLoads
 from .propeller import OpenWater
 from .rigid_body import VehicleBodies
-from .coupling import WaterLoads
 
 STANDARD_GRAVITY = 9.80665  # m/s^2 (CGPM 1901)
 RPM = 2.0 * np.pi / 60.0  # rad/s per rev/min
@@ -219,7 +220,7 @@ class Quantities:
     torques: dict[str, np.ndarray] = field(default_factory=dict)
 
     @classmethod
-    def of_step(cls, bodies: VehicleBodies, vl: VehicleLoads, wl: WaterLoads | None) -> "Quantities":
+    def of_step(cls, bodies: VehicleBodies, vl: VehicleLoads, wl: WaterLoads | None) -> Quantities:
         """The bodies after a step and the loads of that step (``wl`` None: no water)."""
         q = cls(state={"hull position": bodies.x, "hull attitude": bodies.q, "hull angular velocity": bodies.u[3:6],
                        "wheel {} suspension travel": bodies.s,

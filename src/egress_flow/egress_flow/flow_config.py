@@ -4,8 +4,9 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any
 
 from .fluids import Fluids
 from .momentum import SCHEMES
@@ -74,7 +75,8 @@ class FlowConfig:
         if self.ramp is not None:
             h = max(self.length / self.cells_x, self.height / self.cells_z)
             if self.ramp.thickness < 1.5 * h:
-                raise bad("ramp.thickness", self.ramp.thickness, f">= 1.5 cells ({1.5 * h:.3f} m) so the penalised plate blocks the flow")
+                raise bad("ramp.thickness", self.ramp.thickness,
+                          f">= 1.5 cells ({1.5 * h:.3f} m) so the penalised plate blocks the flow")
         if len(self.damping_zones) != 2 or any(not (0.0 <= z <= 0.5 * self.length) for z in self.damping_zones):
             raise bad("damping_zones", self.damping_zones, f"two widths in [0, {0.5 * self.length}] m (x-min, x-max)")
         if not (math.isfinite(self.damping_rate) and self.damping_rate >= 0):

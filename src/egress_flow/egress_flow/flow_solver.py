@@ -44,8 +44,8 @@ advance measured from its first projection, ``FlowStepResult.added_mass``
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import numpy as np
 
@@ -171,7 +171,8 @@ class FlowSolver:
         self.ramp_polygon: np.ndarray | None = None
         if config.ramp is not None:
             r = config.ramp
-            self.ramp_polygon = ramp_polygon(r.foot_x, r.foot_z, r.angle_deg, r.height, r.thickness, config.length + 2.0 * g.spacing[0])
+            self.ramp_polygon = ramp_polygon(r.foot_x, r.foot_z, r.angle_deg, r.height, r.thickness,
+                                             config.length + 2.0 * g.spacing[0])
         self._static_phi = [np.zeros(g.face_shape(a)) for a in range(2)]
         if self.ramp_polygon is not None:
             for a, (win, phi) in enumerate(solid_fractions(g, self.ramp_polygon)):
@@ -324,7 +325,8 @@ class FlowSolver:
         iters = 0
         disc_results: list[DiscResult] = []
         added: dict[str, np.ndarray] = {}
-        extra = max([math.hypot(*b.velocity[:2]) + abs(b.velocity[2]) * float(np.max(np.hypot(*b.polygon.T))) for b in bodies], default=0.0)
+        extra = max([math.hypot(*b.velocity[:2]) + abs(b.velocity[2]) * float(np.max(np.hypot(*b.polygon.T))) for b in bodies],
+                    default=0.0)
         while remaining > 1e-12 * dt_couple:
             nu_max = float(np.max(self.mu_eff / self.fluids.density(self.alpha)))
             dt_max = stable_time_step(g, self.u, self.w, self.config.cfl, nu_max, self.fluids, extra)
@@ -334,8 +336,10 @@ class FlowSolver:
             if substeps > self.config.max_substeps:
                 i, k = np.unravel_index(np.argmax(np.abs(self.u[:-1]) + np.abs(self.w[:, :-1])), g.shape)
                 raise FlowBlowUp(self.step_count, g.centres(0)[i], g.centres(1)[k], "velocity",
-                                 f"needs more than {self.config.max_substeps} sub-steps (dt {h:.2e} s) in a {dt_couple} s advance")
-            max_cfl = max(max_cfl, h * max(float(np.max(np.abs(self.u))) / g.spacing[0], float(np.max(np.abs(self.w))) / g.spacing[1]))
+                                 f"needs more than {self.config.max_substeps} sub-steps (dt {h:.2e} s) "
+                                 f"in a {dt_couple} s advance")
+            max_cfl = max(max_cfl, h * max(float(np.max(np.abs(self.u))) / g.spacing[0],
+                                           float(np.max(np.abs(self.w))) / g.spacing[1]))
             tau = self.time + h - t0
             poses = [tuple(np.add(b.pose, np.multiply(b.velocity, tau))) for b in bodies]
             disc_results, its, owned = self._substep(h, bodies, poses, discs)
@@ -350,8 +354,8 @@ class FlowSolver:
         loads = {name: SurfaceLoad(*(v / dt_couple)) for name, v in acc.items()}
         vol = self.water_volume()
         inflow = self.vof.boundary_inflow
-        return FlowStepResult(self.time, loads, disc_results, substeps, max_cfl, vol, (vol - self.volume0 - inflow) / self.volume0,
-                              inflow, iters, added)
+        drift = (vol - self.volume0 - inflow) / self.volume0
+        return FlowStepResult(self.time, loads, disc_results, substeps, max_cfl, vol, drift, inflow, iters, added)
 
     def _substep(self, h: float, bodies: Sequence[ImmersedBody], poses,
                  discs: Sequence[DiscInput]) -> tuple[list[DiscResult], int, list]:

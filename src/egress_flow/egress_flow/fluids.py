@@ -39,7 +39,8 @@ class Fluids:
         if not (np.isfinite(self.gravity) and self.gravity >= 0):
             raise ValueError(f"gravity = {self.gravity!r} m/s^2 is not allowed: expected a finite number >= 0")
         if self.rho_air >= self.rho_water:
-            raise ValueError(f"rho_air = {self.rho_air!r} kg/m^3 is not allowed: expected less than rho_water = {self.rho_water!r}")
+            raise ValueError(f"rho_air = {self.rho_air!r} kg/m^3 is not allowed: "
+                             f"expected less than rho_water = {self.rho_water!r}")
 
     def density(self, alpha: np.ndarray) -> np.ndarray:
         """Mixture density rho(alpha) in kg/m^3."""

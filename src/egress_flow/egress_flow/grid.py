@@ -50,9 +50,9 @@ class Grid:
     @classmethod
     def from_extent(cls, length: tuple[float, ...], cells: tuple[int, ...], origin: tuple[float, ...] | None = None) -> Grid:
         """A grid covering ``length`` (m per axis) with ``cells`` cells per axis."""
-        if any(not (np.isfinite(l) and l > 0) for l in length):
+        if any(not (np.isfinite(ext) and ext > 0) for ext in length):
             raise ValueError(f"domain extent {length!r} m is not allowed: expected finite lengths > 0")
-        return cls(tuple(int(c) for c in cells), tuple(float(l) / int(c) for l, c in zip(length, cells)), origin)
+        return cls(tuple(int(c) for c in cells), tuple(float(ext) / int(c) for ext, c in zip(length, cells)), origin)
 
     # ------------------------------------------------------------- geometry
     @property

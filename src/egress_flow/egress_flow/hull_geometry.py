@@ -28,8 +28,9 @@ to the x-z profile (the "section" of that module is then the side profile).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 from scipy.optimize import brentq, root

@@ -281,7 +281,7 @@ def gz_curve(section: np.ndarray, waterline: float, kg: float, heel: np.ndarray,
     for idx, angle in np.ndenumerate(phi):
         rot = _rotate(poly, float(angle))
         lo, hi = _z_range(rot)
-        level = brentq(lambda z: area_centroid(clip_below(rot, _UP, z))[0] - target, lo, hi, xtol=1e-13)
+        level = brentq(lambda z, rot=rot: area_centroid(clip_below(rot, _UP, z))[0] - target, lo, hi, xtol=1e-13)
         _, y_b, _ = area_centroid(clip_below(rot, _UP, level))
         c, s = np.cos(angle), np.sin(angle)
         y_g = c * g_y - s * kg

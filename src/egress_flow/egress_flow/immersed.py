@@ -78,7 +78,8 @@ class ImmersedBody:
         xb, zb = self.polygon[:, 0], self.polygon[:, 1]
         return np.stack([x + c * xb + s * zb, z - s * xb + c * zb], axis=1)
 
-    def point_velocity(self, x: np.ndarray, z: np.ndarray, pose: tuple[float, float, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def point_velocity(self, x: np.ndarray, z: np.ndarray,
+                       pose: tuple[float, float, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Rigid-body velocity (u, w) at world points."""
         px, pz, _ = self.pose if pose is None else pose
         u, w, q = self.velocity

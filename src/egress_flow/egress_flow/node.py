@@ -14,7 +14,8 @@ surface and the water fraction and velocity at cell centres, down-sampled
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 from rosgraph_msgs.msg import Clock

@@ -54,8 +54,9 @@ give no net roll moment.
 from __future__ import annotations
 
 import csv
+from collections.abc import Mapping
 from importlib import resources
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -203,7 +204,8 @@ def disc_loads(
     n, v_a, phi = (np.asarray(a, dtype=float) for a in (n, v_a, wetted))
     bad_n = n[~(np.isfinite(n) & (n >= 0.0))]
     if bad_n.size:
-        raise StepInputError(f"propeller speed n = {float(bad_n.flat[0]):g} rev/s is not allowed: expected finite and >= 0 (astern not modelled)")
+        raise StepInputError(f"propeller speed n = {float(bad_n.flat[0]):g} rev/s is not allowed: "
+                             "expected finite and >= 0 (astern not modelled)")
     bad_v = v_a[~np.isfinite(v_a)]
     if bad_v.size:
         raise StepInputError(f"advance speed V_A = {float(bad_v.flat[0]):g} m/s is not allowed: expected a finite number")

@@ -39,8 +39,9 @@ from the structure of the wheel Jacobians, which are never formed.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 from scipy.linalg.lapack import dgesv
@@ -174,7 +175,7 @@ class Loads:
     wheel_added_mass: np.ndarray | None = None
 
     @classmethod
-    def from_vehicle(cls, vl: VehicleLoads) -> "Loads":
+    def from_vehicle(cls, vl: VehicleLoads) -> Loads:
         """The loads a :class:`~egress_msgs_py.payloads.VehicleLoads` payload carries."""
         return cls(
             hull_torque=np.asarray(vl.hull_torque, dtype=float),
@@ -205,7 +206,7 @@ class _HeldLoads:
     travel_force: np.ndarray
 
     @classmethod
-    def of(cls, loads: Loads, bodies: "VehicleBodies") -> "_HeldLoads":
+    def of(cls, loads: Loads, bodies: VehicleBodies) -> _HeldLoads:
         hull_force = bodies.m_h * bodies.g
         torque = np.asarray(loads.hull_torque, dtype=float).copy()
         for force, point in loads.hull_forces:
@@ -424,7 +425,7 @@ class VehicleBodies:
         G[:, 6:] = np.eye(2 * n)
         return (G.T * np.repeat(added, 2)) @ G
 
-    def _generalised_forces(self, R: np.ndarray, rho: np.ndarray, u: np.ndarray, held: "_HeldLoads") -> np.ndarray:
+    def _generalised_forces(self, R: np.ndarray, rho: np.ndarray, u: np.ndarray, held: _HeldLoads) -> np.ndarray:
         """Q - c(q, u): active forces less the gyroscopic and Coriolis/centripetal inertia forces.
 
         With b_i = Rᵀ f_i - m_w κ_b,i (the wheel's applied force less m_w times its velocity-dependent
@@ -492,7 +493,7 @@ class VehicleBodies:
         held = _HeldLoads.of(loads, self)
         du = self._du_last.copy()  # the last step's change: a start closer to the fixed point than 0
         change_prev = 0.0
-        for it in range(1, self.MAX_ITER + 1):
+        for it in range(1, self.MAX_ITER + 1):  # noqa: B007 (the count is reported after the loop)
             um = u0 + du / 2
             Rm = R0 @ cayley_matrix(h / 2 * um[3:6])
             rho_m = self._rho(s0 + h / 2 * um[6:].reshape(self.n, 2))

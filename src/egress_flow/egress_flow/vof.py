@@ -181,7 +181,8 @@ class VofAdvection:
             flux[-1] = f_out
         return flux, courant
 
-    def _plic_flux(self, alpha: np.ndarray, pad: np.ndarray, ci: np.ndarray, ck: np.ndarray, c: np.ndarray, axis: int) -> np.ndarray:
+    def _plic_flux(self, alpha: np.ndarray, pad: np.ndarray, ci: np.ndarray, ck: np.ndarray, c: np.ndarray,
+                   axis: int) -> np.ndarray:
         """Signed PLIC flux (cell-volume units) out of donor cells (ci, ck) through the face swept with Courant ``c``.
 
         ``pad`` is alpha with one edge-padded ghost layer (for the normals).

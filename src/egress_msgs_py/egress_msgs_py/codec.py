@@ -23,7 +23,7 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from sensor_msgs.msg import JointState
 
-from .payloads import ArrayPayload, BodyStates, Channels, NodeStatus, RunStatus, VehicleLoads
+from .payloads import ArrayPayload, Channels, NodeStatus, RunStatus
 
 TAG_VERSION = 1
 P = TypeVar("P", bound=ArrayPayload)

@@ -12,9 +12,10 @@ before the foot (ground or open water) and how a contact rounds the corners are 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any, Callable, Iterator
+from typing import Any
 
 from rclpy.serialization import deserialize_message
-from rosbags.rosbag2 import Reader
+from rosbags.rosbag2 import Reader, ReaderError
 from rosbags.typesys import Stores, get_typestore
 from sensor_msgs.msg import JointState
 
@@ -35,7 +36,7 @@ def _open(path: str | Path) -> Reader:
     try:
         reader = Reader(path)
         reader.open()
-    except Exception as exc:  # rosbags raises several types for damaged bags
+    except (ReaderError, OSError) as exc:  # rosbags' errors for damaged bags and files it cannot open
         raise BagError(f"'{path}' cannot be read as a rosbag2 bag: {exc}") from None
     return reader
 

@@ -7,7 +7,8 @@ arguments; its ``from_params`` builds it from the validated parameters (:func:`m
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 

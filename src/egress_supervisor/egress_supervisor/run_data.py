@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from egress_msgs_py import telemetry, topics
+from egress_msgs_py import codec, telemetry, topics
 from egress_msgs_py.params import SCHEMA, ParameterError, read_scenario
 from egress_msgs_py.payloads import BodyStates
 

@@ -32,8 +32,9 @@ Reference tyre ("tyre of record"), after Wong, *Theory of Ground Vehicles*,
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

@@ -12,8 +12,9 @@ roll freely: no tractive force, spin ``ω = v_t / (R_w - d)``.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

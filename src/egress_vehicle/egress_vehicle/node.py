@@ -6,7 +6,8 @@ telemetry and the loads for t_k.
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from sensor_msgs.msg import JointState
 

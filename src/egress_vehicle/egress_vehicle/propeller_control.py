@@ -15,8 +15,9 @@ threshold; it is applied in both cases, since a disc in air gives no thrust.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

@@ -33,8 +33,9 @@ direction are continuous in the wheel position.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -98,7 +99,7 @@ class Substrate(RampProfile):
         self.check_transition(self.transition)
 
     @classmethod
-    def from_params(cls, p: Mapping[str, Any]) -> "Substrate":
+    def from_params(cls, p: Mapping[str, Any]) -> Substrate:
         """The substrate of a validated parameter dict (``substrate.*`` of ``params.core``)."""
         profile = RampProfile.from_params(p)
         return cls(angle_rad=profile.angle_rad, foot_x=profile.foot_x, foot_z=profile.foot_z, height=profile.height,

@@ -12,8 +12,9 @@ integrate the stiff couplings implicitly (section 4.5).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

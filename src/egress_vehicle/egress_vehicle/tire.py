@@ -15,8 +15,9 @@ exactly when the tread is stiff: the force does not depend on the step size.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -233,7 +234,7 @@ class TractionCurve:
 
     @classmethod
     def of(cls, f_n: Array, length: Array, k_t: float, mu_p: float, mu_s: float, mu_l: float,
-           i_c: Array | None = None) -> "TractionCurve":
+           i_c: Array | None = None) -> TractionCurve:
         """The curve for normal forces ``f_n`` and contact lengths ``length`` (arrays over wheels).
 
         Args:
@@ -507,7 +508,7 @@ class Tire:
         """F_T at slip ``i`` under the normal loads of ``st``."""
         return st.traction.force(i)
 
-    def traction(self, u: Array, st: TireState) -> "WheelTraction":
+    def traction(self, u: Array, st: TireState) -> WheelTraction:
         """T_T(ω) of the wheels at slip speeds ``u`` under the loads of ``st``."""
         u = np.asarray(u, dtype=float)
         return WheelTraction(st.traction, u, np.maximum(np.abs(u), self.speed_floor), self.radius,

@@ -18,7 +18,7 @@ def test_signed_distance_of_a_square():
 def test_solid_fraction_of_an_axis_aligned_box_is_its_area():
     g = Grid.from_extent((4.0, 4.0), (40, 40))
     poly = SQUARE * 1.23 + 2.01  # edges inside cells
-    for win, phi in solid_fractions(g, poly):
+    for _win, phi in solid_fractions(g, poly):
         # exact along the edges; the four corner control volumes see the radial distance (O(h^2) area)
         assert phi.sum() * g.cell_volume == pytest.approx(1.23**2, abs=4 * g.cell_volume)
         assert phi.min() >= 0 and phi.max() <= 1

@@ -11,7 +11,6 @@ from egress_flow.surface_tension import csf_force, curvature
 from egress_flow.turbulence import eddy_viscosity
 from egress_flow.vof import VofAdvection
 
-
 DT = 1e-6
 """A step short enough that the transport's time error is far below its space error."""
 

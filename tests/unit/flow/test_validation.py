@@ -5,8 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from egress_flow.validation import CASES, observed_order, run
-from egress_flow.validation import bollard_pull, dam_break, floating_box, hydrostatic
+from egress_flow.validation import CASES, bollard_pull, dam_break, floating_box, hydrostatic, observed_order, run
 
 
 def test_hydrostatic_tank(tmp_path):

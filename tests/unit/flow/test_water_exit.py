@@ -8,7 +8,7 @@ from egress_flow.flow_config import FlowConfig
 from egress_flow.flow_solver import FlowSolver
 from egress_flow.immersed import ImmersedBody
 from egress_flow.rigid_body import Loads, VehicleBodies
-from egress_flow.validation.floating_box import B, BEACH, BEACH_RATE, DEPTH, TANK_HEIGHT, TANK_LENGTH
+from egress_flow.validation.floating_box import BEACH, BEACH_RATE, DEPTH, TANK_HEIGHT, TANK_LENGTH, B
 
 DT = 0.005
 

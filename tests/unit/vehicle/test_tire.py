@@ -168,47 +168,47 @@ def patch(tyre):
 
 
 def test_critical_slip_and_continuity_at_it(patch):
-    f_n, l = patch
-    i_c = 0.6 * f_n / (KT * l**2)
-    assert tire.critical_slip(f_n, l, KT, 0.6) == pytest.approx(i_c)
-    below = tire.tractive_force(i_c * (1 - 1e-9), f_n, l, KT, 0.6, 0.4, 0.8)
-    above = tire.tractive_force(i_c * (1 + 1e-9), f_n, l, KT, 0.6, 0.4, 0.8)
+    f_n, l_c = patch
+    i_c = 0.6 * f_n / (KT * l_c**2)
+    assert tire.critical_slip(f_n, l_c, KT, 0.6) == pytest.approx(i_c)
+    below = tire.tractive_force(i_c * (1 - 1e-9), f_n, l_c, KT, 0.6, 0.4, 0.8)
+    above = tire.tractive_force(i_c * (1 + 1e-9), f_n, l_c, KT, 0.6, 0.4, 0.8)
     assert below == pytest.approx(above, rel=1e-6)
     assert below == pytest.approx(0.3 * f_n, rel=1e-6)  # μ_p F_N / 2
     # The printed i_c = F_N / (k_t l_t²) (no μ_p) leaves a jump: 0.5 F_N below, μ_p (1 - μ_p/2) F_N above.
-    i_printed = f_n / (KT * l**2)
-    jump_below = 0.5 * KT * l**2 * i_printed
-    jump_above = f_n * 0.6 * (1 - 0.6 * f_n / (2 * KT * l**2 * i_printed))
+    i_printed = f_n / (KT * l_c**2)
+    jump_below = 0.5 * KT * l_c**2 * i_printed
+    jump_above = f_n * 0.6 * (1 - 0.6 * f_n / (2 * KT * l_c**2 * i_printed))
     assert jump_below / f_n == pytest.approx(0.5) and jump_above / f_n == pytest.approx(0.42)
 
 
 def test_tractive_force_by_hand_at_two_slips(patch):
-    f_n, l = patch
-    kl2 = KT * l**2
+    f_n, l_c = patch
+    kl2 = KT * l_c**2
     i_c = 0.6 * f_n / kl2
     for i in (0.1, 0.25):
         expected = f_n * (0.6 * (1 - 0.6 * f_n / (2 * kl2 * i)) * (1 - i) / (1 - i_c) + 0.4 * (i - i_c) / (1 - i_c))
-        assert tire.tractive_force(i, f_n, l, KT, 0.6, 0.4, 0.8) == pytest.approx(expected, rel=1e-12)
-        assert tire.tractive_force(-i, f_n, l, KT, 0.6, 0.4, 0.8) == pytest.approx(-expected, rel=1e-12)
-    assert tire.tractive_force(0.25, f_n, l, KT, 0.6, 0.4, 0.8) / f_n == pytest.approx(0.538, abs=1e-3)
+        assert tire.tractive_force(i, f_n, l_c, KT, 0.6, 0.4, 0.8) == pytest.approx(expected, rel=1e-12)
+        assert tire.tractive_force(-i, f_n, l_c, KT, 0.6, 0.4, 0.8) == pytest.approx(-expected, rel=1e-12)
+    assert tire.tractive_force(0.25, f_n, l_c, KT, 0.6, 0.4, 0.8) / f_n == pytest.approx(0.538, abs=1e-3)
     small = 0.5 * i_c
-    assert tire.tractive_force(small, f_n, l, KT, 0.6, 0.4, 0.8) == pytest.approx(0.5 * kl2 * small)
+    assert tire.tractive_force(small, f_n, l_c, KT, 0.6, 0.4, 0.8) == pytest.approx(0.5 * kl2 * small)
 
 
 def test_tractive_force_tends_to_sliding_adhesion(patch):
-    f_n, l = patch
+    f_n, l_c = patch
     for i in (0.999, 0.99999):
-        assert tire.tractive_force(i, f_n, l, KT, 0.6, 0.4, 0.8) == pytest.approx(0.4 * f_n, rel=3e-3 * (1 - i) / 1e-3)
-    assert tire.tractive_force(1.0, f_n, l, KT, 0.6, 0.4, 0.8) == pytest.approx(0.4 * f_n, rel=1e-12)
+        assert tire.tractive_force(i, f_n, l_c, KT, 0.6, 0.4, 0.8) == pytest.approx(0.4 * f_n, rel=3e-3 * (1 - i) / 1e-3)
+    assert tire.tractive_force(1.0, f_n, l_c, KT, 0.6, 0.4, 0.8) == pytest.approx(0.4 * f_n, rel=1e-12)
 
 
 def test_ceiling_limits_force_and_torque_once(patch):
     """Errata: T_T = (R_w - δ) F_T with F_T at the μ_L ceiling; the printed double ratio would give less."""
-    f_n, l = patch
+    f_n, l_c = patch
     mu_p = 1.2  # above μ_L = 0.8 so that F_T* exceeds the ceiling
-    f_star = tire.tractive_force_unlimited(0.3, f_n, l, KT, mu_p, 0.4)
+    f_star = tire.tractive_force_unlimited(0.3, f_n, l_c, KT, mu_p, 0.4)
     assert f_star > 0.8 * f_n
-    f_t = tire.tractive_force(0.3, f_n, l, KT, mu_p, 0.4, 0.8)
+    f_t = tire.tractive_force(0.3, f_n, l_c, KT, mu_p, 0.4, 0.8)
     assert f_t == pytest.approx(0.8 * f_n)
     t_t = tire.tractive_torque(f_t, R, 0.06715)
     assert t_t == pytest.approx((R - 0.06715) * 0.8 * f_n)

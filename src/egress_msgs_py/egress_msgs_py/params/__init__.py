@@ -15,9 +15,10 @@ scenario file against it before anything starts.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable, Mapping
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from .rules import Rule
@@ -288,7 +289,7 @@ def read_scenario(path: str | Path) -> dict[str, Any]:
 
 
 def _build() -> Schema:
-    from . import core, flow, rules, wong  # noqa: PLC0415 (tables import Param from here)
+    from . import core, flow, rules, wong  # here, not at the top: the tables import Param from this module
 
     return Schema([*core.PARAMS, *wong.PARAMS, *flow.PARAMS], rules.RULES)
 

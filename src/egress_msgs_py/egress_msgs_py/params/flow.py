@@ -60,7 +60,8 @@ PARAMS += [
           "not in the paper: a ship's ramp is a stiffened plate of roughly this depth; it must also span at least "
           "1.5 cells so the penalised plate blocks the flow (0.375 m at the default 0.25 m cells)", _FLOW,
           min=0.01, max=10.0),
-    Param("flow.disc.advance_ahead", "double", 1.0, "-", "distance of the advance-speed sampling area ahead of a disc, in disc diameters",
+    Param("flow.disc.advance_ahead", "double", 1.0, "-",
+          "distance of the advance-speed sampling area ahead of a disc, in disc diameters",
           "not in the paper (it names an area without giving it): one diameter ahead is outside most of the disc's "
           "own induced inflow yet inside the hull's wake", _FLOW, min=0.01, max=20.0),
     Param("flow.disc.advance_height", "double", 1.0, "-", "diameter of the advance-speed sampling area, in disc diameters",
@@ -146,7 +147,8 @@ PARAMS += [
           "raked stern plate 0.13 m above the blade tips", ("flow",), min=-50.0, max=0.0),
     Param("hull.bow_rake_deg", "double", 38.0, "deg", "bow plate angle above the horizontal",
           "not in the paper: a long, shallow bow plate of amphibious hulls (planing-like lift, climbs onto a ramp); "
-          "it rises 1.02 m, to a knuckle 0.24 m under the waterline with the vertical bow face above", ("flow",), min=1.0, max=89.0),
+          "it rises 1.02 m, to a knuckle 0.24 m under the waterline with the vertical bow face above", ("flow",),
+          min=1.0, max=89.0),
     Param("hull.bow_rake_length_m", "double", 1.3, "m", "horizontal length of the bow plate",
           "not in the paper: from just ahead of the front wheels (x = 2.50 m) to the bow face", ("flow",),
           min=0.01, max=50.0),
@@ -175,7 +177,8 @@ PARAMS += [
     Param("flow.window_steps", "integer", 1, "-",
           "coupling steps per flow advance (the flow window; its hull load and thrust are held over it)",
           "1: the flow advances within every coupling step (the egress paper's coupling, section 4.5); 10 swims "
-          "2.4x faster on the default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher (docs/flow.md, 'Flow window')",
+          "2.4x faster on the default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher "
+          "(docs/flow.md, 'Flow window')",
           ("flow",), min=1, max=1000),
     Param("flow.added_mass_every_steps", "integer", 1, "-",
           "coupling steps between two measurements of the hull's added-mass operator from the flow's projection "

@@ -8,8 +8,9 @@ where all of its parameters are present.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping
+from typing import Any
 
 from ..ramp_profile import RampProfile
 

@@ -50,7 +50,7 @@ class Capture:
 
 
 def test_velocity_and_water_fraction_are_block_means_at_cell_centres(flow_node):
-    solver = flow_node.water.solver
+    solver = flow_node.coupling.solver
     rng = np.random.default_rng(7)
     solver.u = rng.normal(size=solver.u.shape)  # arbitrary fields: the sampling must not depend on physics
     solver.w = rng.normal(size=solver.w.shape)

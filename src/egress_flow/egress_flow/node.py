@@ -41,14 +41,14 @@ class FlowNode(ContractNode):
         self.dt_ns = int(round(p["sim.dt_s"] * 1e9))
         self.dt = self.dt_ns * 1e-9
         self.bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
-        self.water = VehicleFlowCoupling(CouplingConfig.from_params(p), self.bodies) if p["flow.enabled"] else None
+        self.coupling = VehicleFlowCoupling(CouplingConfig.from_params(p), self.bodies) if p["flow.enabled"] else None
         self.divergence = DivergenceDetector(Limits.of(DivergenceConfig.from_params(p)))
         self._wheel_torque = np.zeros(self.bodies.n)
         self._telemetry_every = p["flow.telemetry_every_steps"]
         self._downsample = p["flow.telemetry_downsample"]
-        if self.water is not None:
+        if self.coupling is not None:
             try:
-                block_counts(self.water.solver.grid.shape, self._downsample)
+                block_counts(self.coupling.solver.grid.shape, self._downsample)
             except ValueError as exc:
                 raise ValueError(f"flow.telemetry_downsample: {exc}") from None
         self.k = 0
@@ -73,10 +73,10 @@ class FlowNode(ContractNode):
             return
         self._published_k = self.k
         states = self.bodies.body_states(t_ns, self.k)
-        if self.water is not None:
-            states.wheel_free_surface_z = self.water.free_surface_z(states.wheel_position[:, 0], self.bodies)
+        if self.coupling is not None:
+            states.wheel_free_surface_z = self.coupling.free_surface_z(states.wheel_position[:, 0], self.bodies)
             states.wheel_flow_torque = self._wheel_torque.copy()
-            states.prop_water_fraction = self.water.prop_water_fraction()
+            states.prop_water_fraction = self.coupling.prop_water_fraction()
         self._states_pub.publish(codec.encode_arrays(states))
 
     def _on_loads(self, msg: JointState) -> None:
@@ -102,7 +102,7 @@ class FlowNode(ContractNode):
         self.k += 1
         done = Channels(stamp_ns=self.k * self.dt_ns, step=self.k - 1, values=stats)
         self._done_pub.publish(codec.encode_channels(done, "StepDone"))
-        if self.water is not None and (self.k - 1) % self._telemetry_every == 0:
+        if self.coupling is not None and (self.k - 1) % self._telemetry_every == 0:
             self._publish_flow_telemetry()
 
     def _advance(self, vl: VehicleLoads) -> tuple[dict[str, np.ndarray], WaterLoads | None]:
@@ -110,12 +110,12 @@ class FlowNode(ContractNode):
         loads = Loads.from_vehicle(vl)
         stats: dict[str, np.ndarray] = {}
         wl = None
-        if self.water is not None:
-            wl = self.water.advance(self.bodies, vl.prop_on, vl.prop_rpm)
+        if self.coupling is not None:
+            wl = self.coupling.advance(self.bodies, vl.prop_on, vl.prop_rpm)
             loads.hull_forces = [(wl.hull_force, self.bodies.x.copy()), (wl.thrust_force, wl.thrust_point)]
             loads.hull_torque = loads.hull_torque + wl.hull_torque
             loads.wheel_force = loads.wheel_force + wl.wheel_force
-            loads.hull_added_mass = self.water.added_mass
+            loads.hull_added_mass = self.coupling.added_mass
             loads.hull_reference_acceleration = wl.hull_reference_acceleration
             loads.wheel_added_mass = wl.wheel_added_mass
             r = wl.step
@@ -124,23 +124,23 @@ class FlowNode(ContractNode):
                      telemetry.WATER_VOLUME_DRIFT: np.array([r.volume_drift]),
                      telemetry.HULL_FLOW_FORCE: wl.hull_force, telemetry.THRUST_FORCE: wl.thrust_force,
                      telemetry.PROP_SHAFT_TORQUE: wl.shaft_torque,
-                     telemetry.HULL_ADDED_MASS: np.diag(self.water.added_mass)[[0, 2, 4]]}
+                     telemetry.HULL_ADDED_MASS: np.diag(self.coupling.added_mass)[[0, 2, 4]]}
         self.bodies.step(self.dt, loads)
-        if self.water is not None:
-            wet = self.water.wheel_submerged_fraction(self.bodies)
-            self._wheel_torque = self.water.wheel_flow_torque(np.asarray(vl.wheel_spin_rate), wet)
+        if self.coupling is not None:
+            wet = self.coupling.wheel_submerged_fraction(self.bodies)
+            self._wheel_torque = self.coupling.wheel_flow_torque(np.asarray(vl.wheel_spin_rate), wet)
         stats[telemetry.RIGID_ITERATIONS] = np.array([float(self.bodies.last_iterations)])
         return stats, wl
 
     def _publish_flow_telemetry(self) -> None:
-        solver, f = self.water.solver, self._downsample
+        solver, f = self.coupling.solver, self._downsample
         g = solver.grid
         x = g.centres(0)
         u, w = cell_velocity(solver.u, solver.w)
-        values = {telemetry.FREE_SURFACE_X: x + self.water.x0,
-                  telemetry.FREE_SURFACE_Z: solver.free_surface_z(x) + self.water.z0,
-                  telemetry.FIELD_X: block_centres(g, 0, f) + self.water.x0,
-                  telemetry.FIELD_Z: block_centres(g, 1, f) + self.water.z0,
+        values = {telemetry.FREE_SURFACE_X: x + self.coupling.x0,
+                  telemetry.FREE_SURFACE_Z: solver.free_surface_z(x) + self.coupling.z0,
+                  telemetry.FIELD_X: block_centres(g, 0, f) + self.coupling.x0,
+                  telemetry.FIELD_Z: block_centres(g, 1, f) + self.coupling.z0,
                   telemetry.ALPHA: block_mean(solver.alpha, f).ravel(),
                   telemetry.VELOCITY_X: block_mean(u, f).ravel(),
                   telemetry.VELOCITY_Z: block_mean(w, f).ravel()}

@@ -36,6 +36,8 @@ class Lockstep:
     k: int = 0
     arrived: set[str] = field(default_factory=set)
     step_started_at: float = 0.0
+    overdue_step: int = -1
+    """The step found overdue at the last check (-1: none)."""
 
     def step_of(self, topic: str, stamp_ns: int) -> int:
         """The step a lockstep message belongs to (step done is stamped t_k+1)."""
@@ -76,8 +78,18 @@ class Lockstep:
         return out
 
     def timeout_reason(self, now: float, timeout_s: float) -> str | None:
-        """The failure reason if step k has waited longer than ``timeout_s``, else None."""
+        """The failure reason if step k has waited longer than ``timeout_s`` at two consecutive checks, else
+        None.
+
+        The first overdue check only marks the step: when the supervisor's own thread was held (in one process
+        it shares the executor with the nodes, whose step can outlast the timeout on a loaded machine), the
+        messages that ended the step may be queued behind the poll that finds it overdue; the next poll comes
+        after them, so a step is failed only when its messages are still missing then.
+        """
         if now - self.step_started_at <= timeout_s:
+            return None
+        if self.overdue_step != self.k:
+            self.overdue_step = self.k
             return None
         # The first missing message in causal order names the node that did not answer.
         first = self.missing()[0]

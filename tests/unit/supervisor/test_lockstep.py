@@ -43,8 +43,24 @@ def test_timeout_names_the_node_that_did_not_answer():
     ls = Lockstep(n_steps=10, dt_ns=DT, step_started_at=100.0)
     ls.on_message(topics.BODY_STATES, 0)
     assert ls.timeout_reason(104.0, 5.0) is None
-    reason = ls.timeout_reason(105.5, 5.0)
+    assert ls.timeout_reason(105.5, 5.0) is None  # the first overdue poll: messages may be queued behind it
+    reason = ls.timeout_reason(105.52, 5.0)
     assert reason.startswith("step 0: no /egress/vehicle_loads from vehicle_node within 5 s")
+
+
+def test_a_step_whose_messages_were_queued_behind_the_overdue_poll_is_not_failed():
+    """One process: the nodes' step held the executor past the timeout and its messages arrive right after the
+    poll that finds the step overdue; the run goes on, and the next step gets its own full timeout."""
+    ls = Lockstep(n_steps=10, dt_ns=DT, step_started_at=100.0)
+    assert ls.timeout_reason(106.0, 5.0) is None
+    ls.on_message(topics.BODY_STATES, 0)
+    ls.on_message(topics.VEHICLE_LOADS, 0)
+    ls.on_message(topics.VEHICLE_TELEMETRY, 0)
+    assert ls.on_message(topics.STEP_DONE, DT)
+    ls.advance(106.01)
+    assert ls.timeout_reason(106.03, 5.0) is None
+    assert ls.timeout_reason(111.02, 5.0) is None  # step 1 overdue once
+    assert ls.timeout_reason(111.04, 5.0).startswith("step 1: no /egress/body_states from flow_node")
 
 
 def test_stamp_read_from_raw_cdr():

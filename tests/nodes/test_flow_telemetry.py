@@ -87,8 +87,10 @@ def test_velocity_and_water_fraction_are_block_means_at_cell_centres(flow_node):
 
 
 def test_a_factor_larger_than_the_grid_is_refused(tmp_path, scenarios):
-    prep = launch.prepare(scenarios / "swim_5mph.yaml", tmp_path, overrides={**SMALL, "flow.telemetry_downsample": 6})
-    with ros_context() as ctx, pytest.raises(
-            ValueError,
-            match=r"^flow.telemetry_downsample: down-sampling factor 6 is not allowed: expected an integer in \[1, 5\]"):
-        FlowNode(overrides=prep.params, context=ctx)
+    """Refused before the run starts (the schema's rule) and by the flow node itself, with the same line."""
+    line = r"^flow.telemetry_downsample: down-sampling factor 6 is not allowed: expected an integer in \[1, 5\]"
+    with pytest.raises(ValueError, match=line):
+        launch.prepare(scenarios / "swim_5mph.yaml", tmp_path, overrides={**SMALL, "flow.telemetry_downsample": 6})
+    prep = launch.prepare(scenarios / "swim_5mph.yaml", tmp_path / "ok", overrides=SMALL)
+    with ros_context() as ctx, pytest.raises(ValueError, match=line):
+        FlowNode(overrides={**prep.params, "flow.telemetry_downsample": 6}, context=ctx)

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from egress_msgs_py.params.rules import downsample_violation
+
 from .grid import Grid
 
 
@@ -21,9 +23,9 @@ def block_counts(shape: tuple[int, int], factor: int) -> tuple[int, int]:
         ValueError: ``factor`` is not an integer in [1, half the smaller cell count] (at least two blocks
             per axis, so that the blocks' spacing is defined).
     """
-    if not (isinstance(factor, int) and 1 <= factor <= min(shape) // 2):
-        raise ValueError(f"down-sampling factor {factor!r} is not allowed: expected an integer in "
-                         f"[1, {min(shape) // 2}] for a grid of {shape[0]} x {shape[1]} cells")
+    message = downsample_violation(factor, *shape)
+    if message:
+        raise ValueError(message)
     return shape[0] // factor, shape[1] // factor
 
 

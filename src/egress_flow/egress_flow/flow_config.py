@@ -8,6 +8,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from egress_msgs_py.params.rules import damping_zones_violation, ramp_plate_violation, water_level_violation
+
 from .fluids import Fluids
 from .momentum import SCHEMES
 from .turbulence import MODELS
@@ -60,8 +62,9 @@ class FlowConfig:
             v = getattr(self, name)
             if not (isinstance(v, int) and v >= 3):
                 raise bad(name, v, "an integer >= 3")
-        if not 0.0 < self.water_level <= self.height:
-            raise bad("water_level", self.water_level, f"in (0, {self.height}] m (height above the domain bottom)")
+        message = water_level_violation(self.water_level, self.height)
+        if message:
+            raise ValueError(message)
         if self.front not in ("outlet", "wall"):
             raise bad("front", self.front, "'outlet' or 'wall'")
         if not 0.0 < self.cfl <= 0.5:
@@ -73,12 +76,12 @@ class FlowConfig:
         if not 0.0 <= self.c_s <= 0.5:
             raise bad("c_s", self.c_s, "in [0, 0.5]")
         if self.ramp is not None:
-            h = max(self.length / self.cells_x, self.height / self.cells_z)
-            if self.ramp.thickness < 1.5 * h:
-                raise bad("ramp.thickness", self.ramp.thickness,
-                          f">= 1.5 cells ({1.5 * h:.3f} m) so the penalised plate blocks the flow")
-        if len(self.damping_zones) != 2 or any(not (0.0 <= z <= 0.5 * self.length) for z in self.damping_zones):
-            raise bad("damping_zones", self.damping_zones, f"two widths in [0, {0.5 * self.length}] m (x-min, x-max)")
+            message = ramp_plate_violation(self.ramp.thickness, self.length, self.cells_x, self.height, self.cells_z)
+            if message:
+                raise ValueError(message)
+        message = damping_zones_violation(self.damping_zones, self.length)
+        if message:
+            raise ValueError(message)
         if not (math.isfinite(self.damping_rate) and self.damping_rate >= 0):
             raise bad("damping_rate", self.damping_rate, "a finite number >= 0 (1/s)")
         for name in ("advance_ahead", "advance_height", "sample_offset_cells"):

@@ -28,7 +28,7 @@ from egress_msgs_py.ros_node import ContractNode, run_node
 
 from .coupling import CouplingConfig, VehicleFlowCoupling, WaterLoads
 from .divergence import DivergenceConfig, DivergenceDetector, Limits
-from .field_sampling import block_centres, block_counts, block_mean, cell_velocity
+from .field_sampling import block_centres, block_mean, cell_velocity
 from .rigid_body import BodiesConfig, Loads, VehicleBodies
 
 
@@ -46,11 +46,6 @@ class FlowNode(ContractNode):
         self._wheel_torque = np.zeros(self.bodies.n)
         self._telemetry_every = p["flow.telemetry_every_steps"]
         self._downsample = p["flow.telemetry_downsample"]
-        if self.coupling is not None:
-            try:
-                block_counts(self.coupling.solver.grid.shape, self._downsample)
-            except ValueError as exc:
-                raise ValueError(f"flow.telemetry_downsample: {exc}") from None
         self.k = 0
         self._published_k = -1
         self._states_pub = self.create_publisher(JointState, topics.BODY_STATES, qos.LOCKSTEP)

@@ -106,6 +106,30 @@ def test_rules_across_parameters_refuse_in_one_line():
         SCHEMA.validate({"substrate.angle_deg": 45.0, "substrate.height_m": 0.1, "substrate.transition_m": 0.3})
 
 
+
+@pytest.mark.parametrize("values, line", [
+    # default grid 40 m / 160 cells by 8 m / 32 cells: 0.25 m cells, so the plate needs 0.375 m
+    ({"flow.enabled": True, "substrate.angle_deg": 25.0, "substrate.height_m": 4.5, "flow.ramp.thickness": 0.3},
+     r"^flow.ramp.thickness 0.3 m is not allowed: expected >= 1.5 cells \(0.375 m on this grid\) so the penalised "
+     r"plate blocks the flow$"),
+    ({"flow.water_level": 9.0}, r"^flow.water_level 9.0 m is not allowed: expected in \(0, 8\] m"),
+    ({"flow.damping.zone_front": 25.0}, r"^flow.damping.zone_aft and zone_front \(0.0, 25.0\) m are not allowed: "
+                                         r"expected two widths in \[0, 20\] m"),
+    ({"flow.telemetry_downsample": 17}, r"^flow.telemetry_downsample: down-sampling factor 17 is not allowed: "
+                                        r"expected an integer in \[1, 16\] for a grid of 160 x 32 cells$"),
+])
+def test_rules_of_the_flow_domain_refuse_in_one_line(values, line):
+    with pytest.raises(ParameterError, match=line):
+        SCHEMA.validate(values)
+
+
+def test_the_plate_rule_needs_the_water_and_a_ramp():
+    thin = {"flow.ramp.thickness": 0.3, "substrate.angle_deg": 25.0, "substrate.height_m": 4.5}
+    SCHEMA.validate(thin)  # dry: no plate
+    SCHEMA.validate({**thin, "flow.enabled": True, "substrate.angle_deg": 0.0})  # open water: no plate
+    SCHEMA.validate({**thin, "flow.enabled": True, "flow.grid.cells_x": 320, "flow.grid.cells_z": 64})  # 0.125 m
+
+
 def test_a_rule_applies_where_all_its_parameters_are_declared():
     flow = {p.name: p.default for p in SCHEMA.for_node("flow")}
     assert "substrate.transition_m" not in flow

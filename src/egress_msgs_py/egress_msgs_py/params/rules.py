@@ -49,10 +49,75 @@ def _ramp_transition(values: Mapping[str, Any]) -> str | None:
     return None
 
 
+# Conditions of the flow domain and grid: plain functions of the values, so that the flow's own configs
+# (egress_flow.flow_config.FlowConfig, egress_flow.field_sampling.block_counts), which tests and the
+# validation cases build directly, refuse with the same test and the same line as the schema.
+
+PLATE_CELLS = 1.5
+"""Thinnest ramp plate, in cells: the penalised plate (a half-cell band each side) must leave at least half
+a cell of solid between the water above and below it, or water leaks through."""
+
+
+def ramp_plate_violation(thickness: float, length: float, cells_x: int, height: float, cells_z: int) -> str | None:
+    """The ramp plate is at least :data:`PLATE_CELLS` of the coarser cell size thick."""
+    h = max(length / cells_x, height / cells_z)
+    if thickness >= PLATE_CELLS * h:
+        return None
+    return (f"flow.ramp.thickness {thickness!r} m is not allowed: expected >= {PLATE_CELLS:g} cells "
+            f"({PLATE_CELLS * h:.3f} m on this grid) so the penalised plate blocks the flow")
+
+
+def water_level_violation(level: float, height: float) -> str | None:
+    """The still water lies inside the domain: 0 < level <= height above its bottom."""
+    if 0.0 < level <= height:
+        return None
+    return f"flow.water_level {level!r} m is not allowed: expected in (0, {height:g}] m (height above the domain bottom)"
+
+
+def damping_zones_violation(zones: tuple[float, ...], length: float) -> str | None:
+    """Two wave-absorbing zones (aft, front), each no wider than half the domain."""
+    if len(zones) == 2 and all(0.0 <= z <= 0.5 * length for z in zones):
+        return None
+    return (f"flow.damping.zone_aft and zone_front {tuple(zones)!r} m are not allowed: expected two widths in "
+            f"[0, {0.5 * length:g}] m (half the domain length)")
+
+
+def downsample_violation(factor: int, cells_x: int, cells_z: int) -> str | None:
+    """The telemetry's down-sampling leaves at least two blocks per axis of the grid."""
+    top = min(cells_x, cells_z) // 2
+    if isinstance(factor, int) and 1 <= factor <= top:
+        return None
+    return (f"flow.telemetry_downsample: down-sampling factor {factor!r} is not allowed: expected an integer in "
+            f"[1, {top}] for a grid of {cells_x} x {cells_z} cells")
+
+
+def _ramp_plate(values: Mapping[str, Any]) -> str | None:
+    if not (values["flow.enabled"] and values["substrate.angle_deg"] > 0.0):
+        return None
+    return ramp_plate_violation(values["flow.ramp.thickness"], values["flow.domain.length"],
+                                values["flow.grid.cells_x"], values["flow.domain.height"], values["flow.grid.cells_z"])
+
+
 RULES = (
     Rule(WHEEL_ARRAYS, "one entry per wheel in each: the three lists have the same length", _wheel_arrays),
     Rule(("substrate.angle_deg", "substrate.foot_x_m", "substrate.foot_z_m", "substrate.height_m",
           "substrate.transition_m"),
          "with a slope (angle > 0) its run in x, height_m / tan(angle_deg), exceeds half of transition_m, so the "
          "contact's rounding of the inflection point ends on the slope", _ramp_transition),
+    Rule(("flow.enabled", "substrate.angle_deg", "flow.ramp.thickness", "flow.domain.length", "flow.grid.cells_x",
+          "flow.domain.height", "flow.grid.cells_z"),
+         f"with the water on and a ramp, the ramp plate is at least {PLATE_CELLS:g} cells thick (the coarser of "
+         "length / cells_x and height / cells_z)", _ramp_plate),
+    Rule(("flow.water_level", "flow.domain.height"), "the still water lies inside the flow domain: "
+         "0 < water_level <= domain.height",
+         lambda v: water_level_violation(v["flow.water_level"], v["flow.domain.height"])),
+    Rule(("flow.damping.zone_aft", "flow.damping.zone_front", "flow.domain.length"),
+         "each wave-absorbing zone is at most half the domain length",
+         lambda v: damping_zones_violation((v["flow.damping.zone_aft"], v["flow.damping.zone_front"]),
+                                           v["flow.domain.length"])),
+    Rule(("flow.telemetry_downsample", "flow.grid.cells_x", "flow.grid.cells_z"),
+         "the flow telemetry's down-sampling factor leaves at least two blocks per axis: at most half the "
+         "smaller cell count",
+         lambda v: downsample_violation(v["flow.telemetry_downsample"], v["flow.grid.cells_x"],
+                                        v["flow.grid.cells_z"])),
 )

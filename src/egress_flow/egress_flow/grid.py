@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .compiled import jit
+
 
 @dataclass(frozen=True)
 class Grid:
@@ -207,12 +209,46 @@ def bilinear_weights(
 def bilinear_at(field: np.ndarray, weights: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]) -> np.ndarray:
     """Bilinear interpolation of a 2-D field with the indices and fractions of :func:`bilinear_weights`."""
     i0, fx, k0, fz = weights
-    return (
-        field[i0, k0] * (1 - fx) * (1 - fz)
-        + field[i0 + 1, k0] * fx * (1 - fz)
-        + field[i0, k0 + 1] * (1 - fx) * fz
-        + field[i0 + 1, k0 + 1] * fx * fz
-    )
+    out = np.empty(np.shape(fx))
+    _bilinear_at(field, -1, 1.0, i0.ravel(), fx.ravel(), k0.ravel(), fz.ravel(), out.reshape(-1))
+    return out[()]
+
+
+def gradient_at(cell: np.ndarray, axis: int, spacing: float,
+                weights: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]) -> np.ndarray:
+    """Bilinear interpolation of a 2-D cell field's difference quotient on the faces normal to ``axis``
+    (the wall faces repeat the nearest interior face's), with the weights of :func:`bilinear_weights`
+    for those faces."""
+    i0, fx, k0, fz = weights
+    out = np.empty(np.shape(fx))
+    _bilinear_at(cell, axis, spacing, i0.ravel(), fx.ravel(), k0.ravel(), fz.ravel(), out.reshape(-1))
+    return out[()]
+
+
+@jit
+def _face_gradient(cell: np.ndarray, axis: int, spacing: float, i: int, k: int) -> float:
+    """``(c[i] - c[i-1]) / h`` along ``axis`` at face (i, k), the wall faces taking their neighbour's."""
+    if axis == 0:
+        i = min(max(i, 1), cell.shape[0] - 1)
+        return (cell[i, k] - cell[i - 1, k]) / spacing
+    k = min(max(k, 1), cell.shape[1] - 1)
+    return (cell[i, k] - cell[i, k - 1]) / spacing
+
+
+@jit
+def _bilinear_at(field: np.ndarray, gradient_axis: int, spacing: float, i0: np.ndarray, fx: np.ndarray,
+                 k0: np.ndarray, fz: np.ndarray, out: np.ndarray) -> None:
+    """Bilinear interpolation of ``field`` (``gradient_axis`` -1) or of its face gradient along that axis."""
+    for j in range(out.size):
+        i, k, a, b = i0[j], k0[j], fx[j], fz[j]
+        if gradient_axis < 0:
+            f00, f10, f01, f11 = field[i, k], field[i + 1, k], field[i, k + 1], field[i + 1, k + 1]
+        else:
+            f00 = _face_gradient(field, gradient_axis, spacing, i, k)
+            f10 = _face_gradient(field, gradient_axis, spacing, i + 1, k)
+            f01 = _face_gradient(field, gradient_axis, spacing, i, k + 1)
+            f11 = _face_gradient(field, gradient_axis, spacing, i + 1, k + 1)
+        out[j] = f00 * (1 - a) * (1 - b) + f10 * a * (1 - b) + f01 * (1 - a) * b + f11 * a * b
 
 
 def bilinear(grid: Grid, field: np.ndarray, stagger: int | None, x: np.ndarray, z: np.ndarray) -> np.ndarray:

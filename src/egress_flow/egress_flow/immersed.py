@@ -41,7 +41,8 @@ import numpy as np
 
 from egress_msgs_py.ramp_profile import RampProfile
 
-from .grid import Grid, bilinear_at, bilinear_weights, diff
+from .compiled import jit
+from .grid import Grid, bilinear_at, bilinear_weights, gradient_at
 
 
 @dataclass(frozen=True)
@@ -99,28 +100,42 @@ def signed_distance(poly: np.ndarray, x: np.ndarray, z: np.ndarray) -> tuple[np.
         (d, nx, nz): distance in m and the unit vector from the nearest boundary point towards the point
         (outward for outside points, flipped so it is outward for inside points too).
     """
-    px = np.asarray(x, dtype=float).ravel()[:, None]
-    pz = np.asarray(z, dtype=float).ravel()[:, None]
-    ax, az = poly[:, 0][None, :], poly[:, 1][None, :]
-    bx, bz = np.roll(poly[:, 0], -1)[None, :], np.roll(poly[:, 1], -1)[None, :]
-    ex, ez = bx - ax, bz - az
-    t = np.clip(((px - ax) * ex + (pz - az) * ez) / (ex**2 + ez**2), 0.0, 1.0)
-    qx, qz = ax + t * ex, az + t * ez
-    d2 = (px - qx) ** 2 + (pz - qz) ** 2
-    j = np.argmin(d2, axis=1)
-    rows = np.arange(px.shape[0])
-    d = np.sqrt(d2[rows, j])
-    vx, vz = px[:, 0] - qx[rows, j], pz[:, 0] - qz[rows, j]
-    # crossing-number point-in-polygon test
-    cond = (az > pz) != (bz > pz)
-    xcross = ax + (pz - az) * ex / np.where(ez == 0, 1.0, ez)
-    inside = (np.sum(cond & (px < xcross), axis=1) % 2) == 1
-    sign = np.where(inside, -1.0, 1.0)
-    safe = np.where(d > 1e-12, d, 1.0)
-    nx = np.where(d > 1e-12, vx / safe, 0.0) * sign
-    nz = np.where(d > 1e-12, vz / safe, 1.0) * sign
     shp = np.shape(x)
-    return (sign * d).reshape(shp), nx.reshape(shp), nz.reshape(shp)
+    px = np.ascontiguousarray(x, dtype=float).ravel()
+    pz = np.ascontiguousarray(z, dtype=float).ravel()
+    out = np.empty((3, px.size))
+    _signed_distance(np.ascontiguousarray(poly, dtype=float), px, pz, out)
+    return out[0].reshape(shp), out[1].reshape(shp), out[2].reshape(shp)
+
+
+@jit
+def _signed_distance(poly: np.ndarray, px: np.ndarray, pz: np.ndarray, out: np.ndarray) -> None:
+    """:func:`signed_distance` of the points (px, pz) into ``out`` rows (d, nx, nz): the nearest point
+    of each edge (the first edge of the smallest distance wins) and the crossing-number point-in-polygon
+    test."""
+    nv = poly.shape[0]
+    for p in range(px.size):
+        x, z = px[p], pz[p]
+        best, vx, vz = np.inf, 0.0, 0.0
+        crossings = 0
+        for e in range(nv):
+            ax, az = poly[e, 0], poly[e, 1]
+            bx, bz = poly[(e + 1) % nv, 0], poly[(e + 1) % nv, 1]
+            ex, ez = bx - ax, bz - az
+            t = min(max(((x - ax) * ex + (z - az) * ez) / (ex**2 + ez**2), 0.0), 1.0)
+            qx, qz = ax + t * ex, az + t * ez
+            d2 = (x - qx) ** 2 + (z - qz) ** 2
+            if d2 < best:
+                best, vx, vz = d2, x - qx, z - qz
+            if (az > z) != (bz > z) and x < ax + (z - az) * ex / (ez if ez != 0 else 1.0):
+                crossings += 1
+        d = np.sqrt(best)
+        sign = -1.0 if crossings % 2 == 1 else 1.0
+        out[0, p] = sign * d
+        if d > 1e-12:
+            out[1, p], out[2, p] = vx / d * sign, vz / d * sign
+        else:
+            out[1, p], out[2, p] = 0.0, sign
 
 
 def solid_fractions(grid: Grid, poly: np.ndarray, margin: float = 1.0) -> list[tuple[tuple[slice, slice], np.ndarray]]:
@@ -245,14 +260,8 @@ class SurfaceSamples:
     def surface_pressure(self, grid: Grid, p: np.ndarray) -> np.ndarray:
         """Surface pressure extrapolated from the sampling points, ``p_s = p(x + delta n) - delta n . grad p``."""
         dx, dz = grid.spacing
-        dpdx = np.zeros(grid.face_shape(0))
-        dpdx[1:-1] = diff(p, 0) / dx
-        dpdx[0], dpdx[-1] = dpdx[1], dpdx[-2]
-        dpdz = np.zeros(grid.face_shape(1))
-        dpdz[:, 1:-1] = diff(p, 1) / dz
-        dpdz[:, 0], dpdz[:, -1] = dpdz[:, 1], dpdz[:, -2]
-        return bilinear_at(p, self.at_c) - self.delta * (self.nx * bilinear_at(dpdx, self.at_u)
-                                                          + self.nz * bilinear_at(dpdz, self.at_w))
+        return bilinear_at(p, self.at_c) - self.delta * (self.nx * gradient_at(p, 0, dx, self.at_u)
+                                                          + self.nz * gradient_at(p, 1, dz, self.at_w))
 
     def load(self, grid: Grid, body: ImmersedBody, pose: tuple[float, float, float], p: np.ndarray, u: np.ndarray,
              w: np.ndarray, mu_eff: np.ndarray) -> SurfaceLoad:

@@ -24,8 +24,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .compiled import jit
 from .fluids import Fluids
-from .grid import Grid, diff, edge_pad, face_average, face_values
+from .grid import Grid, diff, edge_pad, face_values
 from .vof import Advected
 
 
@@ -47,11 +48,6 @@ def ghost_pad(grid: Grid, u: np.ndarray, w: np.ndarray, outlet: bool) -> tuple[n
 
 
 SCHEMES = ("tvd", "upwind")
-
-
-def _minmod(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """minmod(a, b): the smaller in magnitude when a and b share a sign, else 0."""
-    return np.maximum(np.minimum(a, b), 0.0) + np.minimum(np.maximum(a, b), 0.0)
 
 
 def corner_average(cell: np.ndarray) -> np.ndarray:
@@ -90,42 +86,6 @@ def strain_rate(grid: Grid, U: np.ndarray, W: np.ndarray) -> np.ndarray:
     sxz_c = 0.5 * (diff(U[1:-1, :], 1) / dz + diff(W[:, 1:-1], 0) / dx)
     sxz = 0.25 * (sxz_c[:-1, :-1] + sxz_c[1:, :-1] + sxz_c[:-1, 1:] + sxz_c[1:, 1:])
     return np.sqrt(2.0 * (sxx**2 + szz**2 + 2.0 * sxz**2))
-
-
-def _mid_values(P: np.ndarray, positive: np.ndarray, axis: int, limited: np.ndarray | None) -> np.ndarray:
-    """Values of P at the mid-points between consecutive samples along ``axis``, from the upstream side.
-
-    ``positive`` (one entry per mid-point) is True where the flux goes towards higher index. The
-    upstream sample alone (first order) or, where ``limited`` (one flag per sample, or None for
-    nowhere) is set, plus half its minmod-limited slope towards the mid-point (MUSCL, van Leer
-    1979); the end samples' slopes use a repeated edge value.
-    """
-    n = P.shape[axis]
-    lo_i = [slice(None), slice(None)]
-    hi_i = [slice(None), slice(None)]
-    lo_i[axis], hi_i[axis] = slice(0, n - 1), slice(1, n)
-    lo, hi = P[tuple(lo_i)], P[tuple(hi_i)]
-    if limited is not None:
-        d = diff(edge_pad(P, axis), axis)
-        a = [slice(None), slice(None)]
-        b = [slice(None), slice(None)]
-        a[axis], b[axis] = slice(0, -1), slice(1, None)
-        slope = np.where(limited, 0.5 * _minmod(d[tuple(a)], d[tuple(b)]), 0.0)
-        lo = lo + slope[tuple(lo_i)]
-        hi = hi - slope[tuple(hi_i)]
-    return np.where(positive, lo, hi)
-
-
-def _pad(a: np.ndarray, axis: int, value: float | bool) -> np.ndarray:
-    """2-D ``a`` with one layer of ``value`` on both ends of ``axis`` (``np.pad`` without its per-call overhead)."""
-    shape = list(a.shape)
-    shape[axis] += 2
-    out = np.full(shape, value, dtype=a.dtype)
-    if axis == 0:
-        out[1:-1] = a
-    else:
-        out[:, 1:-1] = a
-    return out
 
 
 def mass_sweeps(fluids: Fluids, advected: Advected) -> list[tuple[int, np.ndarray, np.ndarray]]:
@@ -187,23 +147,78 @@ def transport(grid: Grid, u: np.ndarray, w: np.ndarray, outlet: bool, sweeps: li
         padded = ghost_pad(grid, vel[0], vel[1], outlet)
         along = [slice(1, -1), slice(1, -1)]  # the padded samples along the sweep, interior across it
         along[a] = slice(None)
-        lo, hi = [slice(None), slice(None)], [slice(None), slice(None)]
-        lo[a], hi[a] = slice(0, -1), slice(1, None)
+        along_first = (lambda x: x) if a == 0 else np.transpose  # the kernel sweeps along its first axis
         for c in (0, 1):
-            through = face_average(edge_pad(flux, c) if a == c else _pad(flux, c, 0.0), c)
-            d = _control_volume_share(dilatation, c)
-            muscl = None
-            if limited:
-                # MUSCL only where the sweep takes at most half of a control volume's mass (the
-                # minmod-limited update's TVD bound, here in mass: at the interface a volume can lose
-                # most of its water in one sweep and the higher-order face value would overshoot)
-                out = np.maximum(through[tuple(hi)], 0.0) + np.maximum(-through[tuple(lo)], 0.0)
-                muscl = _pad(out <= 0.5 * masses[c], a, True)
-            face = _mid_values(padded[c][tuple(along)], through > 0.0, a, muscl)
-            m_new = masses[c] - diff(through, a) + d
-            vel[c] = (masses[c] * vel[c] - diff(through * face, a) + d * start[c]) / m_new
-            masses[c] = m_new
+            v_new, m_new = np.empty_like(vel[c]), np.empty_like(masses[c])
+            _transport_sweep(*map(along_first, (padded[c][tuple(along)], flux, masses[c], vel[c],
+                                                 _control_volume_share(dilatation, c), start[c], v_new, m_new)),
+                             a == c, limited)
+            vel[c], masses[c] = v_new, m_new
     return vel[0], vel[1]
+
+
+@jit
+def _minmod(a: float, b: float) -> float:
+    """minmod(a, b): the smaller in magnitude when a and b share a sign, else 0."""
+    return max(min(a, b), 0.0) + min(max(a, b), 0.0)
+
+
+@jit
+def _slope(P: np.ndarray, s: int, k: int) -> float:
+    """Half the minmod-limited slope of the samples ``P[:, k]`` at sample ``s`` (the end samples' outer
+    difference taken with a repeated edge value, so zero)."""
+    n = P.shape[0]
+    back = P[s, k] - P[max(s - 1, 0), k]
+    ahead = P[min(s + 1, n - 1), k] - P[s, k]
+    return 0.5 * _minmod(back, ahead)
+
+
+@jit
+def _transport_sweep(P: np.ndarray, flux: np.ndarray, m: np.ndarray, v: np.ndarray, dilatation: np.ndarray,
+                     v_start: np.ndarray, v_new: np.ndarray, m_new: np.ndarray, same: bool, limited: bool) -> None:
+    """One sweep of :func:`transport` for one velocity component, along the arrays' first axis.
+
+    ``P``: the component's ghost-padded samples along the sweep (one ghost at each end), ``flux``: the
+    sweep's mass flux (on the faces of the component's own axis when ``same``, else on the other
+    axis's faces), ``m``, ``v``, ``dilatation``, ``v_start``: the control volumes' mass, velocity,
+    dilatation mass and velocity at the start of the step; ``v_new``, ``m_new`` receive the results.
+
+    The mass through a control volume's faces normal to the sweep is the mean of the two cell-face
+    fluxes it cuts (a boundary volume's outer face repeats its inner neighbour's when ``same``; across
+    the component's axis the wall half-cells carry none); the face value is the upstream sample, plus
+    half its minmod-limited slope (``limited``) where the upstream volume loses at most half its mass
+    in the sweep and at the ghosts.
+    """
+    nq, nk = m.shape
+    through = np.empty(nq + 1)
+    face = np.empty(nq + 1)
+    for k in range(nk):
+        for j in range(nq + 1):
+            if same:
+                through[j] = 0.5 * (flux[max(j - 1, 0), k] + flux[min(j, nq - 1), k])
+            else:
+                lo = flux[j, k - 1] if k >= 1 else 0.0
+                hi = flux[j, k] if k <= nk - 2 else 0.0
+                through[j] = 0.5 * (lo + hi)
+        for j in range(nq + 1):
+            # the samples either side of this face are P[j] (lower) and P[j + 1] (upper), i.e. the
+            # volumes j - 1 and j; a sample is MUSCL-limited when it is a ghost or its volume's
+            # outflow is at most half its mass
+            if through[j] > 0.0:
+                s = j
+            else:
+                s = j + 1
+            value = P[s, k]
+            if limited:
+                q = s - 1
+                if q < 0 or q >= nq or (max(through[q + 1], 0.0) + max(-through[q], 0.0) <= 0.5 * m[q, k]):
+                    value = value + _slope(P, s, k) if s == j else value - _slope(P, s, k)
+            face[j] = value
+        for q in range(nq):
+            mq = m[q, k] - (through[q + 1] - through[q]) + dilatation[q, k]
+            v_new[q, k] = (m[q, k] * v[q, k] - (through[q + 1] * face[q + 1] - through[q] * face[q])
+                           + dilatation[q, k] * v_start[q, k]) / mq
+            m_new[q, k] = mq
 
 
 def _control_volume_share(cell: np.ndarray, axis: int) -> np.ndarray:

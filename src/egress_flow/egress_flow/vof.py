@@ -31,74 +31,126 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .grid import Grid, diff, edge_pad
+from .compiled import jit, ufunc
+from .grid import Grid, diff
 
 EPS = 1e-12
 """Volume fractions within EPS of 0 or 1 are treated as full/empty cells (no reconstruction)."""
 
 
-def line_volume(m1: np.ndarray, m2: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+@ufunc(["float64(float64, float64, float64)"])
+def line_volume(m1: float, m2: float, alpha: float) -> float:
     """Area fraction of the unit square under the line ``m1 x + m2 z <= alpha`` (any signs of m1, m2).
 
-    Scardovelli & Zaleski (2000), eq. 2.10 with the reflections of their section 2.
+    Scardovelli & Zaleski (2000), eq. 2.10 with the reflections of their section 2 (a compiled ufunc:
+    arrays broadcast).
     """
-    a = alpha - np.minimum(m1, 0.0) - np.minimum(m2, 0.0)
-    m1 = np.abs(m1)
-    m2 = np.abs(m2)
+    a = alpha - min(m1, 0.0) - min(m2, 0.0)
+    m1 = abs(m1)
+    m2 = abs(m2)
     s = m1 + m2
-    s_safe = np.where(s > 0, s, 1.0)
-    a = a / s_safe
-    lo = np.minimum(m1, m2) / s_safe
+    if not s > 0:
+        return 1.0 if alpha >= 0 else 0.0
+    a = a / s
+    lo = min(m1, m2) / s
     hi = 1.0 - lo
-    a_c = np.clip(a, 0.0, 1.0)
-    flat = lo < 1e-12
-    lo_safe = np.where(flat, 1.0, lo)
-    v = (a_c**2 - np.maximum(a_c - lo, 0.0) ** 2 - np.maximum(a_c - hi, 0.0) ** 2) / (2.0 * lo_safe * hi)
-    v = np.where(flat, a_c, v)
-    return np.where(s > 0, np.clip(v, 0.0, 1.0), np.where(alpha >= 0, 1.0, 0.0))
+    a_c = min(max(a, 0.0), 1.0)
+    if lo < 1e-12:
+        v = a_c
+    else:
+        v = (a_c**2 - max(a_c - lo, 0.0) ** 2 - max(a_c - hi, 0.0) ** 2) / (2.0 * lo * hi)
+    return min(max(v, 0.0), 1.0)
 
 
-def line_constant(m1: np.ndarray, m2: np.ndarray, vol: np.ndarray) -> np.ndarray:
+@ufunc(["float64(float64, float64, float64)"])
+def line_constant(m1: float, m2: float, vol: float) -> float:
     """Line constant ``alpha`` of ``m1 x + m2 z = alpha`` cutting volume fraction ``vol`` from the unit square.
 
-    Inverse of :func:`line_volume` (Scardovelli & Zaleski 2000, eq. 2.12); ``|m1| + |m2| = 1`` expected.
+    Inverse of :func:`line_volume` (Scardovelli & Zaleski 2000, eq. 2.12); ``|m1| + |m2| = 1`` expected
+    (a compiled ufunc: arrays broadcast).
     """
-    a1 = np.abs(m1)
-    a2 = np.abs(m2)
-    lo = np.minimum(a1, a2)
-    hi = np.maximum(a1, a2)
-    v1 = lo / (2.0 * np.where(hi > 0, hi, 1.0))
-    root_lo = np.sqrt(2.0 * lo * hi * vol)
-    mid = vol * hi + 0.5 * lo
-    root_hi = 1.0 - np.sqrt(2.0 * lo * hi * np.maximum(1.0 - vol, 0.0))
-    a = np.where(vol <= v1, root_lo, np.where(vol <= 1.0 - v1, mid, root_hi))
-    a = np.where(lo < 1e-12, vol, a)
-    return a + np.minimum(m1, 0.0) + np.minimum(m2, 0.0)
+    lo = min(abs(m1), abs(m2))
+    hi = max(abs(m1), abs(m2))
+    v1 = lo / (2.0 * (hi if hi > 0 else 1.0))
+    if lo < 1e-12:
+        a = vol
+    elif vol <= v1:
+        a = np.sqrt(2.0 * lo * hi * vol)
+    elif vol <= 1.0 - v1:
+        a = vol * hi + 0.5 * lo
+    else:
+        a = 1.0 - np.sqrt(2.0 * lo * hi * max(1.0 - vol, 0.0))
+    return a + min(m1, 0.0) + min(m2, 0.0)
 
 
-def youngs_normal(alpha_pad: np.ndarray, ii: np.ndarray, kk: np.ndarray, dx: float, dz: float) -> tuple[np.ndarray, np.ndarray]:
-    """Youngs' normal ``-grad(alpha)`` of cells (ii, kk), scaled to the unit cell and normalised to |m1| + |m2| = 1.
+@jit
+def youngs_normal(alpha: np.ndarray, i: int, k: int, dx: float, dz: float) -> tuple[float, float]:
+    """Youngs' normal ``-grad(alpha)`` of cell (i, k), scaled to the unit cell and normalised to |m1| + |m2| = 1.
 
-    Args:
-        alpha_pad: alpha with one edge-padded ghost layer.
-        ii, kk: cell indices (unpadded).
-        dx, dz: cell size.
+    The 3x3 block's cells beyond the grid's edge repeat the edge cells.
     """
-    i = ii + 1
-    k = kk + 1
-    A = alpha_pad
-    gx = (
-        A[i + 1, k + 1] + 2.0 * A[i + 1, k] + A[i + 1, k - 1] - A[i - 1, k + 1] - 2.0 * A[i - 1, k] - A[i - 1, k - 1]
-    ) / (8.0 * dx)
-    gz = (
-        A[i + 1, k + 1] + 2.0 * A[i, k + 1] + A[i - 1, k + 1] - A[i + 1, k - 1] - 2.0 * A[i, k - 1] - A[i - 1, k - 1]
-    ) / (8.0 * dz)
+    n0, n1 = alpha.shape
+    im, ip = max(i - 1, 0), min(i + 1, n0 - 1)
+    km, kp = max(k - 1, 0), min(k + 1, n1 - 1)
+    A = alpha
+    gx = (A[ip, kp] + 2.0 * A[ip, k] + A[ip, km] - A[im, kp] - 2.0 * A[im, k] - A[im, km]) / (8.0 * dx)
+    gz = (A[ip, kp] + 2.0 * A[i, kp] + A[im, kp] - A[ip, km] - 2.0 * A[i, km] - A[im, km]) / (8.0 * dz)
     m1 = -gx * dx
     m2 = -gz * dz
-    s = np.abs(m1) + np.abs(m2)
-    none = s < 1e-14
-    s = np.where(none, 1.0, s)
-    return np.where(none, 1.0, m1 / s), np.where(none, 0.0, m2 / s)
+    s = abs(m1) + abs(m2)
+    if s < 1e-14:
+        return 1.0, 0.0
+    return m1 / s, m2 / s
+
+
+@jit
+def plic_flux(alpha: np.ndarray, i: int, k: int, c: float, axis: int, dx: float, dz: float) -> float:
+    """Signed PLIC flux (cell-volume units) out of donor cell (i, k) through its face normal to ``axis``
+    swept with Courant number ``c`` (the face on the upper side for ``c > 0``, the lower for ``c < 0``)."""
+    m1, m2 = youngs_normal(alpha, i, k, dx, dz)
+    a = line_constant(m1, m2, alpha[i, k])
+    ca = abs(c)
+    mn, mt = (m1, m2) if axis == 0 else (m2, m1)
+    # positive velocity: the swept region is the upper end [1 - ca, 1] of the donor along the axis
+    shift = mn * (1.0 - ca) if c > 0 else 0.0
+    return c * line_volume(mn * ca, mt, a - shift)
+
+
+@jit
+def sweep_fluxes(alpha: np.ndarray, courant: np.ndarray, axis: int, dx: float, dz: float,
+                 outlet_alpha: np.ndarray, flux: np.ndarray) -> None:
+    """Water volume flux (cell-volume units) through every face normal to ``axis`` into ``flux``.
+
+    Interior faces: the donor cell's volume times the Courant number ``c`` when the donor is full or
+    empty (within :data:`EPS`), its PLIC flux when mixed. Wall faces carry none. With an outlet
+    (``outlet_alpha`` not empty, axis 0) the x-max faces carry the last cells' PLIC outflow, or the
+    far-field inflow ``outlet_alpha c``.
+    """
+    n0, n1 = alpha.shape
+    outlet = axis == 0 and outlet_alpha.size > 0
+    for i in range(flux.shape[0]):
+        for k in range(flux.shape[1]):
+            c = courant[i, k]
+            if (axis == 0 and (i == 0 or i == n0)) or (axis == 1 and (k == 0 or k == n1)):
+                if outlet and i == n0:
+                    d = alpha[n0 - 1, k]
+                    if c > 0 and EPS < d < 1.0 - EPS:
+                        flux[i, k] = plic_flux(alpha, n0 - 1, k, c, 0, dx, dz)
+                    else:
+                        flux[i, k] = (d if c > 0 else outlet_alpha[k]) * c
+                else:
+                    flux[i, k] = 0.0
+                continue
+            # the donor is the lower-index cell when the velocity is positive
+            if axis == 0:
+                di, dk = (i - 1, k) if c > 0 else (i, k)
+            else:
+                di, dk = (i, k - 1) if c > 0 else (i, k)
+            d = alpha[di, dk]
+            if c != 0.0 and EPS < d < 1.0 - EPS:
+                flux[i, k] = plic_flux(alpha, di, dk, c, axis, dx, dz)
+            else:
+                flux[i, k] = d * c
 
 
 class Advected(NamedTuple):
@@ -129,6 +181,7 @@ class VofAdvection:
             raise ValueError(f"VOF advection is implemented for 2-D grids, got {grid.ndim} axes")
         self.grid = grid
         self.outlet_alpha = outlet_alpha
+        self._outlet = np.empty(0) if outlet_alpha is None else np.asarray(outlet_alpha, dtype=float)
         self.sweep = 0
         self.boundary_inflow = 0.0
         """Net water volume (m^3 per unit span) that entered through the outlet since construction."""
@@ -136,66 +189,10 @@ class VofAdvection:
     def _fluxes(self, alpha: np.ndarray, vel: np.ndarray, dt: float, axis: int) -> tuple[np.ndarray, np.ndarray]:
         """Water volume flux (cell-volume units) and Courant number on every face normal to ``axis``."""
         g = self.grid
-        h = g.spacing[axis]
-        courant = vel * dt / h
-        flux = np.zeros_like(vel)
-        # interior faces: donor is the lower-index cell when velocity > 0
-        c_int = courant[1:-1] if axis == 0 else courant[:, 1:-1]
-        lower = alpha[:-1] if axis == 0 else alpha[:, :-1]
-        upper = alpha[1:] if axis == 0 else alpha[:, 1:]
-        pos = c_int > 0
-        donor = np.where(pos, lower, upper)
-        f = donor * c_int
-        shp = c_int.shape
-        outlet = axis == 0 and self.outlet_alpha is not None
-        fi, fk = np.nonzero((donor > EPS) & (donor < 1.0 - EPS) & (c_int != 0.0))
-        p = pos[fi, fk]
-        if axis == 0:
-            ci, ck = fi + np.where(p, 0, 1), fk
-        else:
-            ci, ck = fi, fk + np.where(p, 0, 1)
-        cs = c_int[fi, fk]
-        if outlet:
-            # the outlet faces' outflow is reconstructed in the same call as the interior faces
-            c_out = courant[-1]
-            out = c_out > 0
-            f_out = np.where(out, alpha[-1] * c_out, self.outlet_alpha * c_out)
-            ks = np.nonzero(out & (alpha[-1] > EPS) & (alpha[-1] < 1.0 - EPS))[0]
-            n_int = ci.size
-            if ks.size:
-                ci = np.concatenate([ci, np.full(ks.size, shp[0])])
-                ck = np.concatenate([ck, ks])
-                cs = np.concatenate([cs, c_out[ks]])
-        if ci.size:
-            plic = self._plic_flux(alpha, edge_pad(alpha), ci, ck, cs, axis)
-            if outlet:
-                f[fi, fk] = plic[:n_int]
-                f_out[ks] = plic[n_int:]
-            else:
-                f[fi, fk] = plic
-        if axis == 0:
-            flux[1:-1] = f
-        else:
-            flux[:, 1:-1] = f
-        if outlet:
-            flux[-1] = f_out
+        courant = vel * dt / g.spacing[axis]
+        flux = np.empty_like(vel)
+        sweep_fluxes(alpha, courant, axis, g.spacing[0], g.spacing[1], self._outlet, flux)
         return flux, courant
-
-    def _plic_flux(self, alpha: np.ndarray, pad: np.ndarray, ci: np.ndarray, ck: np.ndarray, c: np.ndarray,
-                   axis: int) -> np.ndarray:
-        """Signed PLIC flux (cell-volume units) out of donor cells (ci, ck) through the face swept with Courant ``c``.
-
-        ``pad`` is alpha with one edge-padded ghost layer (for the normals).
-        """
-        g = self.grid
-        m1, m2 = youngs_normal(pad, ci, ck, g.spacing[0], g.spacing[1])
-        vol = alpha[ci, ck]
-        a = line_constant(m1, m2, vol)
-        ca = np.abs(c)
-        mn, mt = (m1, m2) if axis == 0 else (m2, m1)
-        # positive velocity: the swept region is the upper end [1 - ca, 1] of the donor along the axis
-        shift = np.where(c > 0, mn * (1.0 - ca), 0.0)
-        return c * line_volume(mn * ca, mt, a - shift)
 
     def advect(self, alpha: np.ndarray, vel: list[np.ndarray], dt: float) -> Advected:
         """Advance alpha by ``dt`` with face velocities ``vel`` (divergence-free): the new field and the face fluxes."""

@@ -342,13 +342,14 @@ class FlowSolver:
                                            float(np.max(np.abs(self.w))) / g.spacing[1]))
             tau = self.time + h - t0
             poses = [tuple(np.add(b.pose, np.multiply(b.velocity, tau))) for b in bodies]
-            disc_results, its, owned = self._substep(h, bodies, poses, discs)
+            measure = measure_added_mass and substeps == 1
+            disc_results, its, owned = self._substep(h, bodies, poses, discs, exact=measure)
             iters += its
             for b, pose, faces in zip(bodies, poses, owned):
                 samples = SurfaceSamples.of(g, b, pose, self.config.sample_offset_cells, self.ramp_polygon)
                 ld = samples.load(g, b, pose, self.p, self.u, self.w, self.mu_eff)
                 acc[b.name] += h * np.array([ld.fx, ld.fz, ld.my, ld.fx_pressure, ld.fz_pressure])
-                if measure_added_mass and substeps == 1:  # the projection of this sub-step is the last one
+                if measure:  # the projection of this sub-step is the last one, factorised exactly
                     added[b.name] = added_mass_operator(g, self.projection, h, pose, faces, self._face_xz, samples)
             remaining -= h
         loads = {name: SurfaceLoad(*(v / dt_couple)) for name, v in acc.items()}
@@ -357,10 +358,11 @@ class FlowSolver:
         drift = (vol - self.volume0 - inflow) / self.volume0
         return FlowStepResult(self.time, loads, disc_results, substeps, max_cfl, vol, drift, inflow, iters, added)
 
-    def _substep(self, h: float, bodies: Sequence[ImmersedBody], poses,
-                 discs: Sequence[DiscInput]) -> tuple[list[DiscResult], int, list]:
+    def _substep(self, h: float, bodies: Sequence[ImmersedBody], poses, discs: Sequence[DiscInput],
+                 exact: bool = False) -> tuple[list[DiscResult], int, list]:
         """One sub-step; returns the disc results, the pressure iterations and each body's own faces
-        (:data:`egress_flow.added_mass.BodyFaces`)."""
+        (:data:`egress_flow.added_mass.BodyFaces`). ``exact``: the projection factorises its own matrix
+        (for the added-mass solves on it that follow, :meth:`Projection.project`)."""
         g = self.grid
         fl = self.fluids
         rho_old = fl.density(self.alpha)
@@ -394,7 +396,8 @@ class FlowSolver:
         w_star = w_conv + h * (fw / rho_w - fl.gravity)
         open_faces, solid_flux, owned = self._solids(bodies, poses)
         try:
-            (u, w), p, stats = self.projection.project([u_star, w_star], rho, h, open_faces, solid_flux, self.p_outlet)
+            (u, w), p, stats = self.projection.project([u_star, w_star], rho, h, open_faces, solid_flux, self.p_outlet,
+                                                           exact=exact)
         except PressureSolveError as exc:
             i, k = np.unravel_index(exc.cell, g.shape)
             raise FlowBlowUp(self.step_count + 1, g.centres(0)[i], g.centres(1)[k], "p", str(exc)) from None

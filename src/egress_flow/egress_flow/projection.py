@@ -19,17 +19,22 @@ With the density ratio of water to air (about 850) and solid faces whose open
 fraction is floored at :data:`OPEN_FLOOR`, the coefficient varies over about
 nine decades, which defeats a constant-coefficient preconditioner.  The solver
 is therefore a preconditioned conjugate gradient whose preconditioner is an
-exact banded Cholesky factorisation (LAPACK dpbtrf; cells ordered with the
-vertical index fastest, bandwidth nz) of the matrix of an earlier step: the
-density and solid fields move by a fraction of a cell per step, so the lagged
-factorisation is a near-exact inverse and PCG converges in a few iterations;
-when a solve needed more than ``refactor_after`` iterations, the next
-projection factorises its own matrix first (and then converges in one).
-On the default 160 x 32 grid one factorisation costs about 1.7 ms and one
-application 0.17 ms on one core (measured; SuperLU with minimum-degree
-ordering took 6 ms per factorisation).  The BLAS is held to one thread: on a
-band this narrow its threads only contend (about 30x slower on the shared
-2-core machine).
+exact sparse LDL^T factorisation (QDLDL, Stellato et al. 2020, the OSQP
+solver's factorisation, with the approximate-minimum-degree ordering of
+Amestoy, Davis & Duff 1996; no pivoting, which is stable for a symmetric
+positive definite matrix) of the matrix of an earlier step: the density and
+solid fields move by a fraction of a cell per step, so the lagged factorisation
+is a near-exact inverse and PCG converges in a few iterations; when a solve
+needed more than ``refactor_after`` iterations, the next projection factorises
+its own matrix first (and then converges in one).  The sparsity pattern never
+changes, so the ordering and the symbolic factorisation are done once and a
+refactorisation is numeric only.  On the wet egress's 180 x 40 grid a
+refactorisation costs about 4 ms and an application 0.4 ms (1.2 ms for three
+right-hand sides) on one core of the shared 2-core machine, on the 360 x 80 grid
+41 ms and 4.5 ms (11 ms), against 7.4, 0.5 (1.1) and 51, 7.4 (22) ms for a
+banded Cholesky factorisation (LAPACK dpbtrf, cells ordered with the vertical
+index fastest), whose fill grows as N nz instead of about N log N
+(``bench/pressure_solve.py``; docs/flow.md, "Performance").
 
 Boundaries: walls (zero normal velocity, homogeneous Neumann for p) on every
 side, optionally a pressure outlet on the x-max side (Dirichlet p given per
@@ -43,21 +48,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import qdldl
 import scipy.sparse as sp
-from scipy.linalg.lapack import dpbtrf, dpbtrs
-from threadpoolctl import threadpool_limits
 
 from egress_msgs_py.errors import ModelError
 
+from .compiled import jit
 from .grid import Grid, divergence, face_average, interior
 
 OPEN_FLOOR = 1e-4
 """Smallest open fraction of a face: keeps cells inside solids weakly coupled (matrix non-singular)."""
-
-
-# The banded factorisation is a small LAPACK call per refactorisation: with two BLAS threads on a
-# shared two-core machine it took 59 ms instead of 1.7 ms (docs/flow.md), so BLAS runs on one thread.
-threadpool_limits(limits=1, user_api="blas")
 
 
 class PressureSolveError(ModelError):
@@ -99,14 +99,12 @@ class Projection:
         idx = np.arange(n).reshape(grid.shape)
         rows = [idx.ravel()]
         cols = [idx.ravel()]
-        self._pairs: list[tuple[np.ndarray, np.ndarray]] = []
         for a in range(grid.ndim):
             lo = [slice(None)] * grid.ndim
             hi = [slice(None)] * grid.ndim
             lo[a] = slice(0, -1)
             hi[a] = slice(1, None)
             i_lo, i_hi = idx[tuple(lo)].ravel(), idx[tuple(hi)].ravel()
-            self._pairs.append((i_lo, i_hi))
             rows += [i_lo, i_hi]
             cols += [i_hi, i_lo]
         rows_all = np.concatenate(rows)
@@ -114,10 +112,12 @@ class Projection:
         probe = sp.csr_matrix((np.arange(1, rows_all.size + 1, dtype=float), (rows_all, cols_all)), shape=(n, n))
         self._order = probe.data.astype(int) - 1
         self._A = probe.copy()
-        self._bw = int(np.prod(grid.shape[1:]))
-        self._strides = [int(np.prod(grid.shape[a + 1 :])) for a in range(grid.ndim)]
-        self._band = np.zeros((self._bw + 1, n))
-        self._chol: np.ndarray | None = None
+        upper = sp.triu(probe, format="csc")  # the factorisation's input: the upper triangle, by columns
+        upper.sort_indices()
+        self._order_upper = upper.data.astype(int) - 1
+        self._upper = upper
+        self._ldl: qdldl.Solver | None = None
+        self._factored: np.ndarray | None = None  # the upper triangle's values that _ldl factorised
         self._stale = False
         vent = [0] * grid.ndim
         vent[-1] = grid.shape[-1] - 1
@@ -140,7 +140,7 @@ class Projection:
         return coef
 
     def _assemble(self, coef: list[np.ndarray], rho: np.ndarray, dt: float) -> None:
-        """Fill the SPD matrix A = -L (L the discrete div(c grad)), as CSR and as LAPACK upper band, in place."""
+        """Fill the SPD matrix A = -L (L the discrete div(c grad)), as CSR and as its upper triangle (CSC), in place."""
         g = self.grid
         diag = np.zeros(g.shape)
         offs = []
@@ -160,35 +160,31 @@ class Projection:
         vals = [diag.ravel()]
         for o in offs:
             vals += [o, o]
-        self._A.data[:] = np.concatenate(vals)[self._order]
-        self._band[self._bw] = diag.ravel()
-        for (_, i_hi), o, stride in zip(self._pairs, offs, self._strides):
-            self._band[self._bw - stride, i_hi] = o
+        vals = np.concatenate(vals)
+        self._A.data[:] = vals[self._order]
+        self._upper.data[:] = vals[self._order_upper]
 
     # ----------------------------------------------------------------- solve
     def _pcg(self, b: np.ndarray, x0: np.ndarray, lim: float | np.ndarray) -> tuple[np.ndarray, int]:
         """Preconditioned CG on each column of ``b`` (cells x right-hand sides), together, until every
         column's largest residual is at most ``lim`` (per column)."""
         A = self._A
-        x = x0.copy()
-        r = b - A @ x
-        if np.all(np.max(np.abs(r), axis=0) <= lim):
+        m = b.shape[1]
+        lim = np.broadcast_to(np.asarray(lim, dtype=float), (m,))
+        x = np.array(x0, dtype=float, order="C")
+        r = np.empty_like(x)
+        if _residual(A.indptr, A.indices, A.data, np.ascontiguousarray(b, dtype=float), x, r, lim):
             return x, 0
-        z = dpbtrs(self._chol, r, lower=0)[0]
+        z = self._precondition(r)
         p = z.copy()
-        rz = np.einsum("ij,ij->j", r, z)
+        rz = np.empty(m)
+        _cg_direction(r, z, rz, p, True)
+        Ap = np.empty_like(x)
         for it in range(1, self.max_iter + 1):
-            Ap = A @ p
-            pAp = np.einsum("ij,ij->j", p, Ap)
-            step = np.divide(rz, pAp, out=np.zeros_like(rz), where=pAp != 0.0)  # a converged column stays put
-            x += step * p
-            r -= step * Ap
-            if np.all(np.max(np.abs(r), axis=0) <= lim):
+            if _cg_step(A.indptr, A.indices, A.data, p, rz, x, r, Ap, lim):
                 return x, it
-            z = dpbtrs(self._chol, r, lower=0)[0]
-            rz_new = np.einsum("ij,ij->j", r, z)
-            p = z + np.divide(rz_new, rz, out=np.zeros_like(rz), where=rz != 0.0) * p
-            rz = rz_new
+            z = self._precondition(r)
+            _cg_direction(r, z, rz, p, False)
         worst = np.abs(r).max(axis=1)
         raise PressureSolveError(int(np.argmax(worst)), float(worst.max()), self.max_iter)
 
@@ -200,6 +196,7 @@ class Projection:
         open_faces: list[np.ndarray] | None = None,
         solid_flux: list[np.ndarray] | None = None,
         p_outlet: np.ndarray | None = None,
+        exact: bool = False,
     ) -> tuple[list[np.ndarray], np.ndarray, ProjectionStats]:
         """Project ``vel_star`` onto divergence-free fields honouring solids and boundaries.
 
@@ -210,6 +207,9 @@ class Projection:
             open_faces: open fraction ``1 - phi`` per face, or None without solids.
             solid_flux: ``phi U_solid . e_a`` per face, or None without solids.
             p_outlet: outlet pressure per boundary cell row (shape ``grid.shape[1:]``) when ``outlet``.
+            exact: factorise this projection's own matrix first, whatever the lag policy: PCG then
+                converges in one iteration, and so do the :meth:`solve` calls that follow on the same
+                matrix (the added-mass operator's three).
 
         Returns:
             The projected velocity, the pressure (Pa, cell centres) and the stats.
@@ -239,7 +239,7 @@ class Projection:
             b_out = np.zeros(g.shape)
             b_out[-1] = 2.0 * coef[0][-1] * p_outlet / g.spacing[0] ** 2
             b += b_out.ravel()
-        refactored = self._chol is None or self._stale
+        refactored = self._ldl is None or self._stale or exact
         if refactored:
             self._factor()
         p, its = self._pcg(b[:, None], self.last_pressure.reshape(-1, 1), self.tol / dt)
@@ -267,17 +267,107 @@ class Projection:
         the linear response of the pressure to a change of the right-hand side, e.g. of a solid's
         prescribed face flux (:mod:`egress_flow.added_mass`).  Returns the solutions in ``b``'s shape.
         """
-        if self._chol is None:
+        if self._ldl is None:
             raise RuntimeError("Projection.solve needs a projection first (no matrix is assembled)")
         cols = np.asarray(b, dtype=float).reshape(self._A.shape[0], -1)
         x, _ = self._pcg(cols, np.zeros_like(cols), rtol * np.max(np.abs(cols), axis=0))
         return x.reshape(np.shape(b))
 
     def _factor(self) -> None:
-        chol, info = dpbtrf(self._band, lower=0)
-        if info != 0:
-            raise RuntimeError(f"pressure matrix is not positive definite (banded Cholesky info {info})")
-        self._chol = chol
+        """Factorise the assembled matrix (the first time with its ordering and symbolic analysis)."""
+        if self._ldl is None:
+            self._ldl = qdldl.Solver(self._upper, upper=True)
+        else:
+            self._ldl.update(self._upper, upper=True)
+        self._factored = self._upper.data.copy()
+
+    def __getstate__(self) -> dict:
+        """Copies and pickles carry the factorised values instead of the (unpicklable) factorisation."""
+        state = self.__dict__.copy()
+        state["_ldl"] = None
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        if self._factored is not None:
+            upper = self._upper.copy()
+            upper.data[:] = self._factored
+            self._ldl = qdldl.Solver(upper, upper=True)
+
+    def _precondition(self, r: np.ndarray) -> np.ndarray:
+        """The factorised matrix's inverse applied to each column of ``r``."""
+        return np.column_stack([self._ldl.solve(r[:, j]) for j in range(r.shape[1])])
+
+
+@jit
+def _row_dot(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, v: np.ndarray, i: int, c: int) -> float:
+    """Row ``i`` of the CSR matrix times column ``c`` of ``v``."""
+    s = 0.0
+    for j in range(indptr[i], indptr[i + 1]):
+        s += data[j] * v[indices[j], c]
+    return s
+
+
+@jit
+def _residual(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, b: np.ndarray, x: np.ndarray,
+              r: np.ndarray, lim: np.ndarray) -> bool:
+    """``r = b - A x`` (A in CSR; columns of b, x and r are right-hand sides); whether every column's
+    largest residual is at most its ``lim``."""
+    n, m = b.shape
+    worst = np.zeros(m)
+    for i in range(n):
+        for c in range(m):
+            r[i, c] = b[i, c] - _row_dot(indptr, indices, data, x, i, c)
+            worst[c] = max(worst[c], abs(r[i, c]))
+    return np.all(worst <= lim)
+
+
+@jit
+def _cg_step(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, p: np.ndarray, rz: np.ndarray,
+             x: np.ndarray, r: np.ndarray, Ap: np.ndarray, lim: np.ndarray) -> bool:
+    """One CG update per column (Hestenes & Stiefel 1952): ``a = r.z / p.Ap``, ``x += a p``,
+    ``r -= a Ap`` (a column whose ``p.Ap`` is zero, converged, stays put); whether every column's
+    largest residual is then at most its ``lim``."""
+    n, m = p.shape
+    pap = np.zeros(m)
+    for i in range(n):
+        for c in range(m):
+            s = _row_dot(indptr, indices, data, p, i, c)
+            Ap[i, c] = s
+            pap[c] += p[i, c] * s
+    step = np.zeros(m)
+    for c in range(m):
+        if pap[c] != 0.0:
+            step[c] = rz[c] / pap[c]
+    worst = np.zeros(m)
+    for i in range(n):
+        for c in range(m):
+            x[i, c] += step[c] * p[i, c]
+            r[i, c] -= step[c] * Ap[i, c]
+            worst[c] = max(worst[c], abs(r[i, c]))
+    return np.all(worst <= lim)
+
+
+@jit
+def _cg_direction(r: np.ndarray, z: np.ndarray, rz: np.ndarray, p: np.ndarray, first: bool) -> None:
+    """The next search direction ``p = z + (r.z / rz) p`` (``p = z`` and only ``rz = r.z`` when ``first``),
+    ``rz`` updated to ``r.z``."""
+    n, m = r.shape
+    rz_new = np.zeros(m)
+    for i in range(n):
+        for c in range(m):
+            rz_new[c] += r[i, c] * z[i, c]
+    if first:
+        rz[:] = rz_new
+        return
+    beta = np.zeros(m)
+    for c in range(m):
+        if rz[c] != 0.0:
+            beta[c] = rz_new[c] / rz[c]
+    for i in range(n):
+        for c in range(m):
+            p[i, c] = z[i, c] + beta[c] * p[i, c]
+    rz[:] = rz_new
 
 
 def pressure_gradient(grid: Grid, p: np.ndarray, axis: int) -> np.ndarray:

@@ -12,20 +12,35 @@ lockstep for ``--swim`` seconds once per flow window in ``--windows`` (``flow.wi
 the flow advanced within every coupling step): its real-time factor, the share of it that is the
 flow, and the swim's outcome, so that the window's cost and its effect are read side by side.
 
+With ``--egress``, the coupling step of the wet 25 deg egress (``scenarios/egress_25deg.yaml``:
+``VehicleFlowCoupling.advance`` with the hull's added-mass operator measured every step, as the run
+does) on the scenario's 180 x 40 grid and the grids ``--factors`` x finer, the hull moved at its initial
+5 mph towards the ramp with its propellers on (its other motion left out): milliseconds per coupling
+step, the median of ``--repeats`` blocks. With ``--against REV`` each block is run alternately with the
+flow code of git revision REV (its ``src/`` exported to a temporary directory and put first on the
+path of a child process running this script), so that both are measured under the same machine load;
+with ``--profile`` the per-function cProfile figures of one block of the present code are printed.
+
 With ``--load-steps``, the prescribed hull is also advanced for 6 s in steps of each given length on
 each grid, and its mean load over 3-6 s is printed: how the flow's answer depends on its time step.
 
 Usage: .venv/bin/python bench/flow_step.py [--steps N] [--factors 1 2 4] [--swim S] [--windows 1 10]
        [--load-steps 2 10 20]
+       .venv/bin/python bench/flow_step.py --egress [--factors 1 2] [--steps N] [--repeats K] [--against REV]
+       [--profile]
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
+from revision import exported, run_child
 
 from egress_flow.actuator_disc import DiscInput
 from egress_flow.flow_config import FlowConfig
@@ -37,6 +52,8 @@ from egress_msgs_py.params import SCHEMA
 
 DT_COUPLE = 0.002
 SPEED = 5.0 * 0.44704
+ROOT = Path(__file__).resolve().parents[1]
+EGRESS = ROOT / "scenarios" / "egress_25deg.yaml"
 
 
 def hull_body(x: float, water: float) -> tuple[ImmersedBody, tuple[float, float], float]:
@@ -96,7 +113,77 @@ def run(factor: int, steps: int, warmup: int, dt: float = DT_COUPLE) -> dict:
     }
 
 
+def egress_setup(factor: int):
+    """The wet 25 deg egress's coupling on the grid ``factor`` x its own, and ``advance(n)``: n coupling
+    steps with the hull moved at its initial velocity and the propellers on (its other motion left out)."""
+    from egress_flow.coupling import CouplingConfig, VehicleFlowCoupling
+    from egress_flow.rigid_body import BodiesConfig, VehicleBodies
+    from egress_msgs_py.params import read_scenario
+
+    values = read_scenario(EGRESS)
+    values["flow.grid.cells_x"] *= factor
+    values["flow.grid.cells_z"] *= factor
+    p = SCHEMA.validate(values)
+    bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
+    coupling = VehicleFlowCoupling(CouplingConfig.from_params(p), bodies)
+    on = np.ones(len(p["propeller.x_m"]))
+    rpm = np.full(on.shape, p["propeller.speed_rpm"])
+    dt = p["sim.dt_s"]
+
+    def advance(n: int) -> None:
+        for _ in range(n):
+            coupling.advance(bodies, on, rpm)
+            bodies.x = bodies.x + dt * bodies.u[0:3]
+
+    return coupling, advance
+
+
+def egress_coupling(factor: int, steps: int, warmup: int, profile: bool = False) -> float:
+    """Wall ms per coupling step of the wet 25 deg egress's coupling (:func:`egress_setup`) on the grid
+    ``factor`` x its own (``profile``: also print the cProfile figures)."""
+    _, advance = egress_setup(factor)
+    advance(warmup)
+    if profile:
+        import cProfile
+        import pstats
+
+        prof = cProfile.Profile()
+        prof.enable()
+    t0 = time.perf_counter()
+    advance(steps)
+    wall = time.perf_counter() - t0
+    if profile:
+        prof.disable()
+        pstats.Stats(prof).sort_stats("tottime").print_stats(25)
+        pstats.Stats(prof).sort_stats("cumulative").print_stats(r"egress_flow", 30)
+    return 1e3 * wall / steps
+
+
+def egress_bench(factors: list[int], steps: int, repeats: int, against: str | None, profile: bool) -> None:
+    """The egress coupling step, this tree against ``against`` (a git revision) block by block."""
+    with exported(against) as old_src:
+        for f in factors:
+            n = max(10, steps // (f * f))
+            new, old = [], []
+            for _ in range(repeats):
+                new.append(run_child(__file__, ["--egress-child", str(f), str(n)], None)["ms_per_step"])
+                if old_src is not None:
+                    old.append(run_child(__file__, ["--egress-child", str(f), str(n)], old_src)["ms_per_step"])
+            line = (f"egress coupling x{f} ({180 * f} x {40 * f}), {n} steps x {repeats} blocks: "
+                    f"{np.median(new):.2f} ms/step (blocks {', '.join(f'{v:.1f}' for v in new)})")
+            if old:
+                line += (f"; {against}: {np.median(old):.2f} ms/step (blocks {', '.join(f'{v:.1f}' for v in old)}); "
+                         f"ratio {np.median(old) / np.median(new):.2f}")
+            print(line, flush=True)
+            if profile:
+                egress_coupling(f, n, warmup=5, profile=True)
+
+
 def main() -> None:
+    if len(sys.argv) == 4 and sys.argv[1] == "--egress-child":
+        factor, steps = int(sys.argv[2]), int(sys.argv[3])
+        print(json.dumps({"ms_per_step": egress_coupling(factor, steps, warmup=max(5, steps // 10))}))
+        return
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=200, help="timed coupling steps on the default grid (fewer on finer grids)")
     ap.add_argument("--factors", type=int, nargs="+", default=[1, 2, 4], help="grid refinement factors")
@@ -105,7 +192,14 @@ def main() -> None:
     ap.add_argument("--load-steps", type=float, nargs="+", default=[], metavar="MS",
                     help="flow advances (ms) at which to report the hull's mean load over 3-6 s on the --factors grids "
                          "(how the flow's answer depends on its step; default: skip)")
+    ap.add_argument("--egress", action="store_true", help="the wet 25 deg egress's coupling step instead (see above)")
+    ap.add_argument("--repeats", type=int, default=3, help="--egress: blocks per grid (the median is printed)")
+    ap.add_argument("--against", metavar="REV", help="--egress: also the flow code of this git revision, interleaved")
+    ap.add_argument("--profile", action="store_true", help="--egress: print cProfile figures of one block")
     args = ap.parse_args()
+    if args.egress:
+        egress_bench(args.factors, args.steps, args.repeats, args.against, args.profile)
+        return
     cfg = FlowConfig()
     print(f"domain {cfg.length} x {cfg.height} m, water depth {cfg.water_level} m, front {cfg.front}, CFL {cfg.cfl}, "
           f"turbulence {cfg.turbulence} (C_s {cfg.c_s}), surface tension {cfg.surface_tension}, "

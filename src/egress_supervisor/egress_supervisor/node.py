@@ -109,7 +109,10 @@ class SupervisorNode(ContractNode):
                 self.finish("failed", f"not ready within {self.params['run.ready_timeout_s']:g} s: "
                                       f"{', '.join(self._not_ready())}")
         elif self.phase == "running":
-            reason = self.lockstep.timeout_reason(now, self.params["run.step_timeout_s"])
+            # Step 0 carries each node's one-time costs (the flow's compiled kernels are compiled on a machine's
+            # first wet run, 10-15 s), so it is allowed the readiness time.
+            timeout = self.params["run.ready_timeout_s" if self.lockstep.k == 0 else "run.step_timeout_s"]
+            reason = self.lockstep.timeout_reason(now, timeout)
             if reason:
                 self.finish("failed", reason)
         if self.progress and not self.done:

@@ -31,10 +31,12 @@ PARAMS: list[Param] = [
     # ------------------------------------------------------------------ run control
     Param("run.duration_s", "double", 10.0, "s", "simulated time after which the run ends", "long enough for the "
           "default scenarios; scenarios set their own", (S,), min=0.002, max=36000.0),
-    Param("run.step_timeout_s", "double", 5.0, "s", "wall time the supervisor waits for one step before failing the run",
+    Param("run.step_timeout_s", "double", 5.0, "s",
+          "wall time the supervisor waits for one step (after the first) before failing the run",
           "a dead node is reported within 10 s while a slow flow step (<1 s) never trips it", (S,),
           min=0.1, max=600.0),
-    Param("run.ready_timeout_s", "double", 60.0, "s", "wall time allowed for all nodes to report ready",
+    Param("run.ready_timeout_s", "double", 60.0, "s",
+          "wall time allowed for all nodes to report ready, and for the first step",
           "process start-up plus DDS discovery take a few seconds; generous for a loaded CI machine", (S,),
           min=1.0, max=600.0),
     Param("run.stop_on_outcome", "bool", True, "-", "end the run as soon as the outcome is decided",

@@ -1,4 +1,4 @@
-"""The bounce and the roll sweep through the real lockstep (scenarios/road_bounce_sweep.yaml, its first 3 s:
+"""The bounce and the roll sweep through the real lockstep (scenarios/ride_bounce_sweep.yaml, its first 3 s:
 1 s of flat road, then the sweep from 0.5 Hz to 4.3 Hz at 70 km/h): every wheel rides its own track, the
 bounce sweep heaves the hull without rolling it and the roll sweep rolls it without heaving it."""
 
@@ -14,12 +14,12 @@ from egress_supervisor.run_data import read_run
 
 @pytest.fixture(scope="module")
 def bounce(recorded_run):
-    return read_run(recorded_run("road_bounce_sweep.yaml", 3.0, **{"substrate.road.kind": "bounce_sweep"}))
+    return read_run(recorded_run("ride_bounce_sweep.yaml", 3.0, **{"substrate.road.kind": "bounce_sweep"}))
 
 
 @pytest.fixture(scope="module")
 def roll(recorded_run):
-    return read_run(recorded_run("road_bounce_sweep.yaml", 3.0, **{"substrate.road.kind": "roll_sweep"}))
+    return read_run(recorded_run("ride_bounce_sweep.yaml", 3.0, **{"substrate.road.kind": "roll_sweep"}))
 
 
 def _roll_angle(run) -> np.ndarray:

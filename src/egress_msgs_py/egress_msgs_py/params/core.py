@@ -187,7 +187,7 @@ PARAMS: list[Param] = [
     Param("substrate.road.amplitude_m", "double", 0.003, "m", "amplitude of the sine and the sweeps",
           "small-amplitude excitation for transmissibility: over a 0.5-20 Hz sweep at 70 km/h, 3 mm keeps every "
           "tyre of the ride paper's 400 kg vehicle on the ground through wheel hop (least wheel load 412 N of the "
-          "1104-1349 N static, scenarios/road_bounce_sweep.yaml); at 5 mm its tyres leave the ground at 12-17 Hz",
+          "1104-1349 N static, scenarios/ride_bounce_sweep.yaml); at 5 mm its tyres leave the ground at 12-17 Hz",
           (V,), min=0.0, max=1.0),
     Param("substrate.road.wavelength_m", "double", 5.0, "m", "wavelength of the sine",
           "excites 3.9 Hz at 70 km/h, between the body modes (1-2 Hz) and wheel hop (10-15 Hz)", (V,),

@@ -1,0 +1,40 @@
+# The ride paper's 400 kg vehicle (its Table 1, the linear ride model, the wheel layout of
+# drop_test.yaml) at a constant 70 km/h over a roll sine sweep: the wheel tracks in anti-phase (the
+# left track up where the right is down, so the road rolls the vehicle without heaving it), the
+# excitation frequency at that speed rising linearly from 0.5 Hz to 20 Hz (through body roll, 1.9 Hz,
+# and the wheels' anti-phase hop, tramp, 12-13 Hz) over 200 m (10.3 s), 3 mm amplitude, faded in and
+# out over 5 m. The wheels roll freely (no powertrain): nothing but the road's slope changes the speed.
+# One second of flat road first lets the start settle. No outcome evaluator: the bag holds the
+# response (hull pose, wheel loads, suspension strokes).
+/**:
+  ros__parameters:
+    run:
+      duration_s: 11.8                         # 1.0 s of flat, the 10.3 s sweep, the rear wheels off it
+    vehicle:
+      model: linear
+      hull_mass_kg: 400.0                      # ride paper Table 1: sprung mass
+      hull_inertia_kgm2: [200.0, 1100.0, 1100.0]  # ride paper Table 1: roll, pitch, yaw
+      wheel_mass_kg: 25.0                      # assumed as in drop_test.yaml
+      wheel_inertia_kgm2: [0.6, 1.1, 0.6]
+      wheel_spin_inertia_kgm2: 1.1
+      wheel_radius_m: 0.3
+      wheel_x_m: [0.7, 0.7, -0.9, -0.9]
+      wheel_y_m: [0.6, -0.6, 0.6, -0.6]        # ride paper Table 1: track 1.2 m
+      wheel_z_m: [-0.35, -0.35, -0.35, -0.35]
+    init:
+      # Near the static equilibrium (wheel loads 1349 N front, 1104 N rear): tyres 8.2 mm and springs
+      # 49 mm deflected on average, so the start settles within the flat second.
+      hull_position_m: [0.0, 0.0, 0.5928]
+      hull_pitch_deg: 0.0
+      speed_mps: 19.444444                     # 70 km/h
+      suspension_travel_m: 0.049
+    substrate:
+      angle_deg: 0.0                           # flat ground under the road
+      road:
+        kind: roll_sweep
+        start_x_m: 20.0                        # the front wheels (x = 0.7 m) meet it after 1.0 s
+        length_m: 200.0
+        taper_m: 5.0
+        amplitude_m: 0.003
+        sweep_start_hz: 0.5
+        sweep_end_hz: 20.0

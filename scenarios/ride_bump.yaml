@@ -21,9 +21,9 @@
       wheel_y_m: [0.6, -0.6, 0.6, -0.6]        # ride paper Table 1: track 1.2 m
       wheel_z_m: [-0.35, -0.35, -0.35, -0.35]
     init:
-      # Near the static equilibrium, as in ride_bounce_sweep.yaml.
-      hull_position_m: [0.0, 0.0, 0.5928]
-      hull_pitch_deg: 0.0
+      # At the static equilibrium's height and pitch, as in ride_bounce_sweep.yaml.
+      hull_position_m: [0.0, 0.0, 0.59187]
+      hull_pitch_deg: 0.5115                   # the static pitch, nose down (CG 0.1 m ahead of mid-wheelbase)
       speed_mps: 19.444444                     # 70 km/h
       suspension_travel_m: 0.049
     substrate:

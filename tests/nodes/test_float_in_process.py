@@ -17,15 +17,13 @@ import numpy as np
 import pytest
 
 from egress_flow.hydrostatics import archimedes_depth
-from egress_supervisor.float_response import fit_heave_decay, lumped_heave_period_s
+from egress_supervisor.float_response import FIT_SPAN_S, fit_heave_decay, lumped_heave_period_s
 from egress_supervisor.run_data import read_run
-
-FIT_S = 2.4
 
 
 @pytest.fixture(scope="module")
 def concept_3(recorded_run):
-    return read_run(recorded_run("float_concept_3.yaml", FIT_S))
+    return read_run(recorded_run("float_concept_3.yaml", FIT_SPAN_S))
 
 
 def _mass(p) -> float:

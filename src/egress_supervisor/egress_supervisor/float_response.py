@@ -18,6 +18,11 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
+FIT_SPAN_S = 2.4
+"""How much of the record from the release the decay is fitted over: about the first heave period of the
+Table 4 hulls (2.0-2.2 s with the 2-D flow's added mass); later the waves the hull radiated and the
+tank's own slow motions, which a 1-DOF decay does not have, are as large as what is left of it."""
+
 
 @dataclass(frozen=True)
 class HeaveDecay:

@@ -12,6 +12,7 @@ Pure drawing (numpy and matplotlib's Agg canvas, no ROS): the input is a
   on the ramp at the chosen times;
 * ``time_histories.png``: distance along the ramp (hull x without a ramp), speed, per-wheel normal
   force F_N, tractive force F_T and slip, thrust, propeller speed and state, pitch and (water on) draft;
+* the ride paper's figures for a run of its linear ride model (:mod:`egress_supervisor.ride_figures`);
 * ``report.md``: the outcome from ``summary.json`` and links to the figures.
 
 The longitudinal speed is the hull CG velocity along the hull's x axis (the paper's "vehicle
@@ -394,7 +395,8 @@ def _outcome_sentence(data: RunData) -> str:
     return f"Outcome kind '{kind}'."
 
 
-def write_markdown(data: RunData, snaps: Sequence[Snapshot], figures: Sequence[str], path: Path) -> None:
+def write_markdown(data: RunData, snaps: Sequence[Snapshot], figures: Sequence[str], path: Path,
+                   more_captions: dict[str, str] | None = None) -> None:
     s = data.summary
     lines = [f"# Run {data.run_dir.name}", "",
              f"Status **{s['status']}** ({s.get('reason', '')}), {s.get('steps', '?')} steps, "
@@ -419,6 +421,7 @@ def write_markdown(data: RunData, snaps: Sequence[Snapshot], figures: Sequence[s
         DRY_FIGURE: "the vehicle's silhouette on the substrate with its longitudinal speed u",
         HISTORIES: "distance along the ramp, speed, per-wheel F_N, F_T and slip, thrust, propellers, pitch"
                    + (" and draft" if data.params["flow.enabled"] else ""),
+        **(more_captions or {}),
     }
     lines += [f"- [{f}]({f}): {captions[f]}." for f in figures]
     if not data.flow:
@@ -445,5 +448,8 @@ def write_report(data: RunData, out: Path, times: Sequence[float] | None = None)
         silhouette_figure(data, snaps, out / DRY_FIGURE)
     time_histories_figure(data, snaps, out / HISTORIES)
     figures.append(HISTORIES)
-    write_markdown(data, snaps, figures, out / "report.md")
+    from .ride_figures import draw_ride_figures  # here: it draws with this module's canvas
+    ride = draw_ride_figures(data, out)
+    figures += ride
+    write_markdown(data, snaps, figures, out / "report.md", ride)
     return [out / f for f in figures] + [out / "report.md"]

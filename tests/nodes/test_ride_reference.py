@@ -1,9 +1,7 @@
 """Small-amplitude sweeps through the real lockstep against the independent linear 7-DOF ride model
 (egress_vehicle.ride_reference): scenarios/ride_bounce_sweep.yaml shortened to a 100 m sweep of 2 mm from
 0.5 Hz to 16 Hz at 70 km/h (through body pitch, about 1 Hz, bounce, 2.4 Hz, and wheel hop, 11-13 Hz), as a
-bounce sweep, a roll sweep and the same start on a flat road. The 7-DOF model's wheels are rigid fore
-and aft: the runs stiffen the wheel carriers' fore-aft spring to match (1e7 N/m, a 100 Hz mode; with the
-default 1e5 N/m, a 10 Hz mode, the nodes' pitch frequency is 0.9 % above the model's, docs/ride.md).
+bounce sweep, a roll sweep and the same start on a flat road.
 
 * Natural frequencies: each sweep's recorded coordinates and rates identify a linear model by least
   squares (egress_supervisor.ride_response), whose eigenvalues give the node response's natural
@@ -33,7 +31,7 @@ from egress_supervisor.ride_response import RideRecord, identified_frequencies, 
 from egress_vehicle.ride_reference import RideConfig, RideReference
 
 SWEEP = {"substrate.road.start_x_m": 12.0, "substrate.road.length_m": 100.0, "substrate.road.sweep_end_hz": 16.0,
-         "substrate.road.amplitude_m": 0.002, "linear.horizontal_k_Npm": 1e7, "linear.horizontal_c_Nspm": 2e4}
+         "substrate.road.amplitude_m": 0.002}
 DURATION = 6.2     # 0.58 s to the sweep, 5.14 s of it, 0.4 s after the rear wheels leave it
 SYMMETRIC = {"heave": "bounce", "pitch": "pitch", "front hop": "front hop", "rear hop": "rear hop"}
 ANTISYMMETRIC = {"roll": "roll", "front tramp": "front tramp", "rear tramp": "rear tramp"}

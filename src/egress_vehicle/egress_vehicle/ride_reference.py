@@ -10,8 +10,8 @@ static equilibrium: z up, θ about the body's +y (positive nose down: a corner a
 * ``K = k_s Tᵀ T + k_t P Pᵀ - K_g``, ``C = c_s Tᵀ T + c_t P Pᵀ`` (T the travel map, P the wheel rows),
   the classical 7-DOF (Gillespie, *Fundamentals of Vehicle Dynamics*, 1992, ch. 5; Jazar, *Vehicle
   Dynamics*, 2008, sec. 15.6);
-* two terms the classical form drops and a vehicle whose wheels are rigid bodies carried by the hull
-  has (each a few per cent of the roll and pitch frequencies of this small, light vehicle):
+* three terms the classical form drops and a vehicle whose wheels are rigid bodies carried by the hull
+  has (the first two a few per cent of the roll and pitch frequencies of this small, light vehicle):
 
   - the body's effective pitch and roll inertia. The wheels move with the body fore-aft and sideways
     (only their hop is free), so a pitch or roll rate swings their masses about the body's CG at the
@@ -25,12 +25,18 @@ static equilibrium: z up, θ about the body's +y (positive nose down: a corner a
     θ (or φ) with spring forces F_i at wheel centres h_i below its CG lowers its potential by
     ``Σ F_i h_i θ² / 2`` (the second-order term of the travel ``s = (w - z + x θ - y φ)/(cos θ cos φ) -
     a_z``), so ``K_g = Σ F_i h_i`` on the pitch and roll diagonals: the road's vertical reactions at
-    the shifted wheels tip the body (the pendulum term of a body above its supports).
+    the shifted wheels tip the body (the pendulum term of a body above its supports);
+  - the road's slope. On a road passing at speed v the tyre force is normal to the road, tilted back by
+    its slope r' = ṙ / v: a fore-aft force ``-F_t ṙ / v`` at each wheel centre (F_t the static tyre
+    load), whose generalised force is reduced like the inertia (it pitches the body through the wheels'
+    height below the CG); an input, no change to the modes.
 
 The static equilibrium (spring forces F_i, heights h_i) is solved from the same linear model under
-gravity with the springs at their free length at ``wheel_z`` below the CG. The fore-aft compliance of
-the wheel carriers and the gyroscopic moments of the spinning wheels are left out (both well under 0.1 %
-of any frequency here). The module is independent of the nodes: plain numpy/scipy from the parameters.
+gravity with the springs at their free length at ``wheel_z`` below the CG. Left out: the fore-aft
+compliance of the wheel carriers (the wheels are rigid fore and aft; a static condensation of a 100 kN/m
+carrier moves pitch by -0.04 %) and the gyroscopic moments of the spinning wheels (the 6DOF core leaves
+the spin out of the angular momentum too). The module is independent of the nodes: plain numpy/scipy
+from the parameters.
 """
 
 from __future__ import annotations

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 from egress_flow.hydrostatics import archimedes_depth
+from egress_supervisor import report
 from egress_supervisor.float_response import FIT_SPAN_S, fit_heave_decay, lumped_heave_period_s
 from egress_supervisor.run_data import read_run
 
@@ -47,3 +48,9 @@ def test_the_box_floats_at_its_archimedes_draft_and_heaves_with_the_lumped_perio
     assert draft == pytest.approx(archimedes, rel=0.02)
     assert fit.natural_period_s == pytest.approx(lumped, rel=0.05)
     assert abs(run.hull_position[:, 0]).max() < 0.05         # it heaves in place
+
+
+def test_egress_report_draws_the_heave_afloat(concept_3, tmp_path):
+    written = {p.name for p in report.write_report(concept_3, tmp_path)}
+    assert "float_heave.png" in written and not written & {"ride_histories.png", "transmissibility.png"}
+    assert "[float_heave.png](float_heave.png): the CG's heave" in (tmp_path / "report.md").read_text()

@@ -13,7 +13,8 @@ bounce sweep, a roll sweep and the same start on a flat road.
   wheel) subtracted, so the record starts and ends at rest; heave away from the notch where the front and
   rear inputs cancel (v / 2L), pitch from 1.1 Hz to 2 Hz below its notch (v / L). Below 1.1 Hz, where the
   pitch input 1 - e^(-iωL/v) is small, the nodes' pitch is 2-4 % below the model's (0.8-1.0 Hz), a
-  difference not explained (docs/ride.md).
+  difference not explained (docs/ride.md). Roll from the roll sweep's record as it is (its symmetric
+  start has no roll to settle), away from its notch (v / 2L).
 
 Why 2 % is attainable: at 2 mm the tyres never leave the road and every force is linear but for terms
 of order (amplitude / wheel height)^2; the implicit midpoint rule at 2 ms shifts a 13 Hz mode by
@@ -107,3 +108,19 @@ def test_heave_and_pitch_transmissibility_match_the_7dof_model_within_2_percent(
         print(f"{name}: peak {node[peak]:.4g} at {f[peak]:.1f} Hz (7-DOF {np.max(np.abs(model[j])):.4g} at "
               f"{f[np.argmax(np.abs(model[j]))]:.1f} Hz), worst ratio {ratio[band][worst]:.4f} at {f[band][worst]:.1f} Hz")
         np.testing.assert_allclose(ratio[band], 1.0, atol=0.02)
+
+
+def test_roll_transmissibility_matches_the_7dof_model_within_2_percent(runs):
+    """The roll sweep from the road under the front left wheel (the right track its negative) to roll; a
+    symmetric start leaves no roll to settle, so the record is at rest at both ends as it is."""
+    sweep = runs["roll_sweep"]
+    left_front = sweep.front[np.argmax(sweep.wheel_y[sweep.front])]
+    ref = _reference(sweep)
+    f = np.arange(0.8, 15.01, 0.1)
+    model = np.abs(ref.response(f, ref.track_inputs(f, float(np.mean(sweep.speed)), anti_phase=True))[2])
+    node = np.abs(transmissibility(sweep.t, sweep.road[:, left_front], sweep.q[:, 2], f))
+    band = np.abs(f - ref.road_speed / (2 * np.ptp(sweep.wheel_x))) > 1.0     # the axles' inputs cancel in roll
+    ratio = node / model
+    print(f"roll: peak {node.max():.4g} rad/m at {f[np.argmax(node)]:.1f} Hz (7-DOF {model.max():.4g} at "
+          f"{f[np.argmax(model)]:.1f} Hz), ratio {ratio[band].min():.4f}-{ratio[band].max():.4f}")
+    np.testing.assert_allclose(ratio[band], 1.0, atol=0.02)

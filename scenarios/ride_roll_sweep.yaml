@@ -25,7 +25,7 @@
       # At the static equilibrium's height and pitch (wheel loads 1349 N front, 1104 N rear: tyres 8.2 mm
       # and springs 49 mm deflected on average; one init.suspension_travel_m for all four cannot start
       # the front springs at their 55 mm and the rear at their 43 mm), so the start settles within the
-      # flat second to 0.2 mrad of pitch.
+      # flat second: 2.3 mrad of pitch at 0.3 s, a few tenths of a mrad at 1 s.
       hull_position_m: [0.0, 0.0, 0.59187]
       hull_pitch_deg: 0.5115                   # the static pitch, nose down (CG 0.1 m ahead of mid-wheelbase)
       speed_mps: 19.444444                     # 70 km/h

@@ -5,7 +5,9 @@ In the x-z plane a disc is the segment of height 2 r_tip through the shaft axis.
 over that segment with the weight of the distance from the axis and over its axial thickness with a
 hat kernel, integrated over sub-points of every face near it, multiplied by the water fraction of
 the face (a disc out of the water exchanges nothing) and normalised so that the discrete force of a
-fully wetted disc equals its thrust exactly. Its advance speed is the inflow sampled ahead of it.
+fully wetted disc equals its thrust exactly. Its advance speed is the inflow sampled ahead of it,
+less the disc's own induction there (the effective wake, :mod:`egress_flow.strip_induction`) unless
+the total wake is asked for.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from egress_msgs_py.errors import ConfigError, StepInputError
 
 from .grid import Grid, bilinear, face_values
 from .propeller import disc_area_fractions, projected_weight
+from .strip_induction import axial_induction_factor, effective_advance_speed
 
 SUBSAMPLES = 3
 """Sub-points per axis and face over which a face's share of the disc load is integrated (midpoint
@@ -109,8 +112,11 @@ class DiscResult:
     name: str
     inflow_velocity: float
     """Mean fluid velocity along the axis over the sampling segment (m/s)."""
+    sampled_advance_speed: float
+    """(disc velocity - fluid velocity) . axis over the sampling segment (m/s): the total wake."""
     advance_speed: float
-    """(disc velocity - fluid velocity) . axis over the sampling segment (m/s), for J = V_a / (n D)."""
+    """The advance speed for J = V_a / (n D) (m/s): the sampled one less the disc's own induction
+    there (the effective wake), or the sampled one where the total wake is asked for."""
     wet_fraction: float
     """Loading-weighted water fraction over the disc (0 out of the water, 1 fully submerged)."""
     applied_thrust_per_span: float
@@ -126,7 +132,8 @@ def _zero_loading(d: DiscInput, dx: float, dz: float) -> StepInputError:
 
 def disc_sources(grid: Grid, face_xz: Sequence[tuple[np.ndarray, np.ndarray]], alpha: np.ndarray, u: np.ndarray,
                  w: np.ndarray, discs: Sequence[DiscInput], advance_ahead: float,
-                 advance_height: float) -> tuple[np.ndarray, np.ndarray, list[DiscResult]]:
+                 advance_height: float, rho_water: float,
+                 effective_wake: bool = True) -> tuple[np.ndarray, np.ndarray, list[DiscResult]]:
     """The discs' force densities on the u- and w-faces (N/m^3) and what each disc reports.
 
     Args:
@@ -135,6 +142,9 @@ def disc_sources(grid: Grid, face_xz: Sequence[tuple[np.ndarray, np.ndarray]], a
         discs: the discs.
         advance_ahead, advance_height: where the advance speed is sampled, in diameters
             (``flow.disc.advance_ahead`` and ``flow.disc.advance_height``).
+        rho_water: the water's density (kg/m^3), for the disc's own induction.
+        effective_wake: subtract the disc's own induction from the sampled advance speed
+            (``flow.disc.wake`` "effective"); False reports the sampled speed ("total").
 
     Raises:
         StepInputError: a disc whose loading is zero on the grid (too small against the cells).
@@ -186,5 +196,10 @@ def disc_sources(grid: Grid, face_xz: Sequence[tuple[np.ndarray, np.ndarray]], a
         us, ws = bilinear(g, u, 0, px, pz), bilinear(g, w, 1, px, pz)
         inflow = float(np.sum(area * (us * ax + ws * az)) / np.sum(area))
         va = (d.velocity[0] * ax + d.velocity[1] * az) - inflow
-        results.append(DiscResult(d.name, inflow, va, wet, d.thrust_per_span * wet))
+        applied = d.thrust_per_span * wet
+        v_eff = va
+        if effective_wake:
+            factor = axial_induction_factor(advance_ahead * D, s, area, d.r_tip)
+            v_eff = effective_advance_speed(va, applied, rho_water, d.r_tip, factor)
+        results.append(DiscResult(d.name, inflow, va, v_eff, wet, applied))
     return fu, fw, results

@@ -46,6 +46,7 @@ class FlowConfig:
     ramp: RampSpec | None = None
     advance_ahead: float = 1.0
     advance_height: float = 1.0
+    effective_wake: bool = True
     sample_offset_cells: float = 2.0
     max_substeps: int = 200
     damping_zones: tuple[float, float] = (0.0, 0.0)
@@ -124,6 +125,7 @@ class FlowConfig:
             ramp=None if ramp is None else RampSpec(*ramp, thickness=v["flow.ramp.thickness"]),
             advance_ahead=v["flow.disc.advance_ahead"],
             advance_height=v["flow.disc.advance_height"],
+            effective_wake=v["flow.disc.wake"] == "effective",
             sample_offset_cells=v["flow.body.sample_offset_cells"],
             max_substeps=v["flow.max_substeps"],
             damping_zones=(v["flow.damping.zone_aft"], v["flow.damping.zone_front"]),

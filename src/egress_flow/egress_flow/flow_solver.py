@@ -385,7 +385,8 @@ class FlowSolver:
         results: list[DiscResult] = []
         if discs:
             du, dw, results = disc_sources(g, self._face_xz, self.alpha, self.u, self.w, discs,
-                                           self.config.advance_ahead, self.config.advance_height)
+                                           self.config.advance_ahead, self.config.advance_height, fl.rho_water,
+                                           self.config.effective_wake)
             fu += du
             fw += dw
         rho_u, rho_w = face_values(rho, 0), face_values(rho, 1)

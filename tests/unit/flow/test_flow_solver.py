@@ -1,5 +1,7 @@
 """FlowSolver: rest states, conservation, boundedness, discs, blow-up reporting and bad input."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -100,7 +102,7 @@ def sources(s: FlowSolver, discs):
     """The discs' force densities and results in the solver's present flow."""
     g = s.grid
     return disc_sources(g, [g.face_coords(a) for a in range(2)], s.alpha, s.u, s.w, discs, s.config.advance_ahead,
-                        s.config.advance_height)
+                        s.config.advance_height, s.fluids.rho_water, s.config.effective_wake)
 
 
 def test_disc_applies_its_thrust_and_reports_wetting():
@@ -130,7 +132,27 @@ def test_advance_speed_from_the_sampled_inflow():
     d = DiscInput("d", (2.0, 0.8), (1.0, 0.0), 0.05, 0.225, 0.0, velocity=(1.0, 0.0))
     res = sources(s, [d])[2][0]
     assert res.inflow_velocity == pytest.approx(-0.5)
-    assert res.advance_speed == pytest.approx(1.5)
+    assert res.advance_speed == pytest.approx(1.5)  # no thrust: no induction to subtract
+
+
+def test_a_loaded_disc_reads_its_advance_speed_from_the_effective_wake():
+    """The sampled 1.5 m/s holds the disc's own induction one diameter ahead: 1 - (2/pi) arctan(2) = 0.295
+    of u_d on the axis and 0.283 over the sampled disc (by hand: the sheets' law at the 16 band centres,
+    area-weighted). With u_d = (sqrt(V^2 + F'/(rho R)) - V)/2 for 1 kN/m, V + 0.283 u_d(V) = 1.5 gives
+    V = 1.336 m/s (u_d = 0.580 m/s): 0.164 m/s less than sampled."""
+    cfg = FlowConfig(length=4.0, height=2.0, cells_x=40, cells_z=20, water_level=1.9, front="wall")
+    d = DiscInput("d", (2.0, 0.8), (1.0, 0.0), 0.05, 0.225, 1000.0, velocity=(1.0, 0.0))
+    results = {}
+    for wake in (True, False):
+        s = FlowSolver(dataclasses.replace(cfg, effective_wake=wake))
+        s.u[:] = -0.5
+        results[wake] = sources(s, [d])[2][0]
+    eff, total = results[True], results[False]
+    assert total.advance_speed == total.sampled_advance_speed == pytest.approx(1.5)
+    assert eff.sampled_advance_speed == pytest.approx(1.5)
+    u_d = 0.5 * (np.sqrt(eff.advance_speed**2 + 1000.0 / (1000.0 * 0.225)) - eff.advance_speed)
+    assert 1.5 - eff.advance_speed == pytest.approx(0.283 * u_d, rel=1e-3)
+    assert eff.advance_speed == pytest.approx(1.336, abs=2e-3)
 
 
 def test_floating_body_in_still_water_feels_its_buoyancy():

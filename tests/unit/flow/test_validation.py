@@ -120,24 +120,33 @@ def test_bollard_pull_thrust_from_momentum(tmp_path):
 
 def test_open_water_towed_disc_against_the_b_series(tmp_path):
     """The disc towed at J = 0 ... 0.75: the momentum budget returns the thrust the disc applied (measured
-    within 0.003 in K_T), and the coupling samples the water one diameter ahead, where the disc already
-    draws it in, so the J it sees is above the nominal one (measured +0.08 at the bollard, +0.01 at 0.75)
-    and its K_T below the curve's (measured -0.022 at J = 0 and 0.2, -0.004 at 0.75)."""
+    within 0.003 in K_T). One diameter ahead the disc already draws the water in, so the sampled (total) J
+    is above the nominal one (measured +0.087 at the bollard, +0.009 at 0.75); less the strip's own
+    induction the J it is loaded at lies within 0.033 of the nominal (slightly below: the uniform strip
+    overstates the Goldstein disc's induction ahead), and K_T is within 0.009 of the curve (3 %; the
+    total wake left it 0.022, 6-8 %, low)."""
     res = open_water.run_case(8, tmp_path)
     J = np.array(res["advance_ratios"])
-    kt, kt_ref, j_s = (np.array(res[k]) for k in ("kt_flow", "kt_reference", "j_sampled"))
+    kt, kt_ref, j_total, j_s = (np.array(res[k]) for k in ("kt_flow", "kt_reference", "j_total", "j_sampled"))
     e = res["errors"]
     assert e["kt_budget_minus_applied"] < 0.01
-    assert np.all(j_s > J) and e["j_sampled_abs_error"] < 0.12
-    assert np.all(kt < kt_ref) and e["kt_abs_error"] < 0.03
+    assert np.all(j_total > J + 0.005) and np.max(j_total - J) > 0.06
+    assert np.all(j_s < j_total) and e["j_sampled_abs_error"] < 0.05
+    assert e["kt_abs_error"] < 0.013
     assert np.all(np.diff(kt) < 0)  # thrust falls with J as the curve does
-    # an ideal disc needs less torque than the propeller (measured K_Q,ideal / K_Q 0.56-0.67 for J > 0)
+    # an ideal disc needs less torque than the propeller (measured K_Q,ideal / K_Q 0.61-0.74 for J > 0)
     kq_ideal, kq_ref = np.array(res["kq_ideal"]), np.array(res["kq_reference"])
     assert np.all(kq_ideal > 0.3 * kq_ref) and e["kq_ideal_over_kq"] < 1.0
     assert e["kq_coupled_abs_error"] < 0.004
     assert res["passed"]
     for name in ("open_water.csv", "series_J0.75.csv", "open_water.png", "result.json"):
         assert (tmp_path / name).exists()
+
+
+def test_open_water_refuses_an_unknown_wake(tmp_path):
+    with pytest.raises(ValueError, match="wake 'mean' is not allowed: expected one of effective, total"):
+        open_water.run_case(8, tmp_path, wake="mean")
+    assert not any(tmp_path.iterdir())
 
 
 def test_heave_decay_linear_model():

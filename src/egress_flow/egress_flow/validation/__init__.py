@@ -16,13 +16,15 @@ Cases (``resolution`` meaning in brackets):
 * ``floating_box`` -- box of density 500 settles to the Archimedes draft [cells per box width];
 * ``bollard_pull`` -- disc thrust from the momentum balance vs K_T(0) rho n^2 D^4 [cells per diameter];
 * ``open_water`` -- the disc towed at advance ratios J from 0 to near zero thrust: K_T from the momentum
-  budget and the sampled J against the B-series K_T(J), K_Q(J) [cells per diameter];
+  budget and the sampled J against the B-series K_T(J), K_Q(J), the disc loaded at the effective or the
+  total wake (option ``wake``) [cells per diameter];
 * ``heave_decay`` -- a half-immersed circular cylinder released from a heave offset (Ito 1977) against the
   linear 1-DOF model with the potential-flow added mass and damping of a semicircle [cells per diameter].
 
 Each case declares its geometry, its reference and its error figures (:class:`~.common.Case`) and
 writes its outputs through :func:`~.common.report`. Command line (:mod:`.command`):
-``egress validate CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T] --out DIR``,
+``egress validate CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T]
+[--wake effective|total] --out DIR``,
 or the same arguments to ``python -m egress_flow.validation``.
 """
 
@@ -44,7 +46,7 @@ DEFAULT_RESOLUTION = {"hydrostatic": 20, "dam_break": 16, "floating_box": 10, "b
                       "heave_decay": 8}
 """Resolution of each case when none is given (the coarsest of the runs of docs/flow.md)."""
 
-OPTIONS = {"dam_break": ("aspect", "t_end")}
+OPTIONS = {"dam_break": ("aspect", "t_end"), "open_water": ("wake",)}
 """The options each case takes besides the resolution (keyword arguments of its ``run_case``)."""
 
 MAX_LEVELS = 4

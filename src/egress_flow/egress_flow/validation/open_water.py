@@ -9,16 +9,18 @@ V, the same relative flow.  It is also the frame of the vehicle, whose disc move
 
 The disc is loaded as the vehicle's coupling loads it (:mod:`egress_flow.coupling`): at each coupling
 step T = K_T(J_s) rho n^2 D^4 and Q = K_Q(J_s) rho n^2 D^5 (:func:`egress_flow.propeller.disc_loads`),
-J_s = V_s / (n D) with V_s the advance speed the flow sampled in the previous step
-(``DiscResult.advance_speed``: the disc's speed less the water's velocity sampled one diameter ahead
-of it, ``flow.disc.advance_ahead``).  Measured from the flow:
+J_s = V_s / (n D) with V_s the advance speed the flow gave in the previous step (``DiscResult.advance_speed``:
+the disc's speed less the water's velocity sampled one diameter ahead of it, ``flow.disc.advance_ahead``, and,
+with ``wake="effective"`` as in the vehicle's default ``flow.disc.wake``, less the disc's own induction there,
+:mod:`egress_flow.strip_induction`).  Measured from the flow:
 
 * thrust, from the x-momentum budget of a control volume 6D x 4D that moves with the disc (the budget of
   :func:`egress_flow.validation.bollard_pull.momentum_budget` on the box around the disc's present cell,
   the rate of change of its momentum from the fields of the previous step on the same box): K_T,flow =
   T_flow / (rho n^2 D^4), the late mean over the second half of the run, against K_T(J) of the polynomial
   at the nominal J (the open-water curve's J is the speed of advance into undisturbed water);
-* the advance ratio the disc sampled, J_s (late mean), against the nominal J;
+* the advance ratio the disc sampled (the total wake) and the one it was loaded at, J_s (late means), against
+  the nominal J;
 * the torque, as far as a 2-D flow holds it: the swirl has no counterpart in the plane (it integrates to
   zero across the span, :mod:`egress_flow.propeller`), so the flow's momentum cannot give Q.  What it gives
   is the power the disc's axial force puts into the water in the disc's frame, P = sum f (u - V) dV, the
@@ -30,7 +32,8 @@ of it, ``flow.disc.advance_ahead``).  Measured from the flow:
 Error figures: the largest |K_T,flow - K_T(J)| over the J (the case's error) and relative to K_T(0);
 the largest |K_T,flow - K_T,applied| (the budget against the thrust the disc applied, K_T(J_s): the
 budget's own error, apart from the coupling's);
-the largest |J_s - J|; the largest |K_Q(J_s) - K_Q(J)|; whether K_Q,ideal <= K_Q(J) at every J > 0.
+the largest |J_s - J| of the J the disc was loaded at; the largest |K_Q(J_s) - K_Q(J)|; whether
+K_Q,ideal <= K_Q(J) at every J > 0.
 Requirements in docs/flow.md ("open_water").  ``resolution`` = cells per disc diameter D.
 """
 
@@ -73,7 +76,11 @@ CASE = Case(
 )
 
 
-def run_point(resolution: int, j: float, open_water: OpenWater, dt_couple: float) -> dict:
+WAKES = ("effective", "total")
+"""The advance speeds the disc can be loaded at (``flow.disc.wake``)."""
+
+
+def run_point(resolution: int, j: float, open_water: OpenWater, dt_couple: float, wake: str) -> dict:
     """Tow the disc at J for :data:`REVOLUTIONS` revolutions; time series and late means."""
     n = RPM / 60.0
     v = j * n * D
@@ -82,14 +89,14 @@ def run_point(resolution: int, j: float, open_water: OpenWater, dt_couple: float
     cells_x = int(np.ceil(length / D * resolution))
     length = cells_x * D / resolution
     cfg = FlowConfig(length=length, height=DEPTH + AIR, cells_x=cells_x, cells_z=9 * resolution, water_level=DEPTH,
-                     front="wall")
+                     front="wall", effective_wake=wake == "effective")
     solver = FlowSolver(cfg)
     g = solver.grid
     rho = cfg.fluids.rho_water
     dx, dz = g.spacing
     faces = [g.face_coords(a) for a in range(2)]
     advance = v  # the coupling's first advance speed: the disc's own (the water is still)
-    ts, kt_flow, kt_applied, j_s, kq_s, kq_ideal = [], [], [], [], [], []
+    ts, kt_flow, kt_applied, j_total, j_s, kq_s, kq_ideal = [], [], [], [], [], [], []
     while solver.time < duration - 1e-12:
         x_c = START_X + v * solver.time
         thrust, torque = disc_loads(open_water, n, advance, D, rho)
@@ -105,7 +112,7 @@ def run_point(resolution: int, j: float, open_water: OpenWater, dt_couple: float
         # the water's momentum balance gives the disc's force on it; the thrust is its reaction
         t_flow = (P - P_old) / dt_couple + F_out
         fu, _, _ = disc_sources(g, faces, solver.alpha, solver.u, solver.w, [disc], cfg.advance_ahead,
-                                cfg.advance_height)
+                                cfg.advance_height, rho, cfg.effective_wake)
         power = float(np.sum(fu * (solver.u - v))) * dx * dz * D  # the disc's axial power into the water (W)
         d = r.discs[0]
         advance = d.advance_speed
@@ -113,22 +120,31 @@ def run_point(resolution: int, j: float, open_water: OpenWater, dt_couple: float
         ts.append(solver.time)
         kt_flow.append(-t_flow * D / scale)
         kt_applied.append(d.applied_thrust_per_span * D / scale)
+        j_total.append(d.sampled_advance_speed / (n * D))
         j_s.append(d.advance_speed / (n * D))
         kq_s.append(float(torque) / (scale * D))
         kq_ideal.append(power / (2.0 * np.pi * n) / (scale * D))
     ts_a = np.array(ts)
     late = ts_a > 0.5 * duration
-    series = {k: np.array(s) for k, s in (("kt_flow", kt_flow), ("kt_applied", kt_applied), ("j_sampled", j_s),
-                                          ("kq_coupled", kq_s), ("kq_ideal", kq_ideal))}
+    series = {k: np.array(s) for k, s in (("kt_flow", kt_flow), ("kt_applied", kt_applied), ("j_total", j_total),
+                                          ("j_sampled", j_s), ("kq_coupled", kq_s), ("kq_ideal", kq_ideal))}
     return {"t": ts_a, **series, "means": {k: float(np.mean(s[late])) for k, s in series.items()},
             "tank_length_m": length, "tow_speed_mps": v}
 
 
-def run_case(resolution: int, out: Path, dt_couple: float = 0.002, advance_ratios: tuple[float, ...] = J_NOMINAL) -> dict:
-    """Tow the disc at each J; write open_water.csv, the time series, open_water.png and result.json."""
+def run_case(resolution: int, out: Path, dt_couple: float = 0.002, advance_ratios: tuple[float, ...] = J_NOMINAL,
+             wake: str = "effective") -> dict:
+    """Tow the disc at each J, loaded at the ``wake``'s advance speed (:data:`WAKES`); write open_water.csv,
+    the time series, open_water.png and result.json.
+
+    Raises:
+        ValueError: a wake not in :data:`WAKES`.
+    """
+    if wake not in WAKES:
+        raise ValueError(f"wake {wake!r} is not allowed: expected one of {', '.join(WAKES)}")
     ow = OpenWater(P_D, AE_A0, BLADES)
     wall = time.perf_counter()
-    points = [run_point(resolution, j, ow, dt_couple) for j in advance_ratios]
+    points = [run_point(resolution, j, ow, dt_couple, wake) for j in advance_ratios]
     wall = time.perf_counter() - wall
     J = np.array(advance_ratios)
     m = {k: np.array([p["means"][k] for p in points]) for k in points[0]["means"]}
@@ -152,23 +168,26 @@ def run_case(resolution: int, out: Path, dt_couple: float = 0.002, advance_ratio
         ax.plot(jj, ow.kt(jj), "k-", lw=1, label="K_T(J), B4-70 P/D 0.8")
         ax.plot(jj, 10 * ow.kq(jj), "k--", lw=1, label="10 K_Q(J)")
         ax.plot(J, m["kt_flow"], "o", color="C0", label="K_T from the momentum budget, at nominal J")
-        ax.plot(m["j_sampled"], m["kt_flow"], "x", color="C0", label="the same at the J the disc sampled")
+        ax.plot(m["j_sampled"], m["kt_flow"], "x", color="C0", label=f"the same at the J the disc was loaded at ({wake} wake)")
         ax.plot(J, 10 * m["kq_coupled"], "s", color="C1", mfc="none", label="10 K_Q(J_sampled), the coupling's")
         ax.plot(J, 10 * m["kq_ideal"], "^", color="C2", label="10 K_Q,ideal from the disc's axial power")
         ax.set_xlabel("J = V / (n D)")
         ax.set_ylabel("K_T, 10 K_Q")
-        ax.set_title(f"open water, towed disc ({resolution} cells per D): max |dK_T| {errors['kt_abs_error']:.3f}")
+        ax.set_title(f"open water, towed disc ({resolution} cells per D, {wake} wake): "
+                     f"max |dK_T| {errors['kt_abs_error']:.3f}")
 
-    tables = {"open_water.csv": (["J", "J_sampled", "KT_flow", "KT_applied", "KT_ref", "KQ_coupled", "KQ_ref", "KQ_ideal"],
-                                 [J, m["j_sampled"], m["kt_flow"], m["kt_applied"], kt_ref, m["kq_coupled"], kq_ref,
-                                  m["kq_ideal"]])}
+    tables = {"open_water.csv": (["J", "J_total", "J_sampled", "KT_flow", "KT_applied", "KT_ref", "KQ_coupled", "KQ_ref",
+                                  "KQ_ideal"],
+                                 [J, m["j_total"], m["j_sampled"], m["kt_flow"], m["kt_applied"], kt_ref, m["kq_coupled"],
+                                  kq_ref, m["kq_ideal"]])}
     for j, p in zip(advance_ratios, points):
-        tables[f"series_J{j:.2f}.csv"] = (["t_s", "KT_flow", "KT_applied", "J_sampled", "KQ_coupled", "KQ_ideal"],
-                                          [p["t"], p["kt_flow"], p["kt_applied"], p["j_sampled"], p["kq_coupled"],
-                                           p["kq_ideal"]])
+        tables[f"series_J{j:.2f}.csv"] = (["t_s", "KT_flow", "KT_applied", "J_total", "J_sampled", "KQ_coupled",
+                                           "KQ_ideal"],
+                                          [p["t"], p["kt_flow"], p["kt_applied"], p["j_total"], p["j_sampled"],
+                                           p["kq_coupled"], p["kq_ideal"]])
     return report(CASE, Measured(
         resolution=resolution,
-        settings={"coupling_step_s": dt_couple, "rpm": RPM, "revolutions": REVOLUTIONS, "kt0": kt0,
+        settings={"wake": wake, "coupling_step_s": dt_couple, "rpm": RPM, "revolutions": REVOLUTIONS, "kt0": kt0,
                   "j_zero_thrust": ow.j_zero_thrust(), "tow_speeds_mps": [p["tow_speed_mps"] for p in points],
                   "tank_lengths_m": [p["tank_length_m"] for p in points], "span_m": D,
                   "control_volume": "6 D x 4 D around the disc, moving with it"},
@@ -180,7 +199,8 @@ def run_case(resolution: int, out: Path, dt_couple: float = 0.002, advance_ratio
         draw=draw,
         extra={"advance_ratios": [float(j) for j in J], "kt_flow": [float(x) for x in m["kt_flow"]],
                "kt_applied": [float(x) for x in m["kt_applied"]],
-               "kt_reference": [float(x) for x in kt_ref], "j_sampled": [float(x) for x in m["j_sampled"]],
+               "kt_reference": [float(x) for x in kt_ref], "j_total": [float(x) for x in m["j_total"]],
+               "j_sampled": [float(x) for x in m["j_sampled"]],
                "kq_coupled": [float(x) for x in m["kq_coupled"]], "kq_reference": [float(x) for x in kq_ref],
                "kq_ideal": [float(x) for x in m["kq_ideal"]]},
     ), out)

@@ -67,6 +67,13 @@ PARAMS += [
     Param("flow.disc.advance_height", "double", 1.0, "-", "diameter of the advance-speed sampling area, in disc diameters",
           "not in the paper: the disc's own height, so the sampled area is the disc projected forward", _FLOW,
           min=0.01, max=20.0),
+    Param("flow.disc.wake", "string", "effective", "-",
+          "advance speed a disc's K_T(J), K_Q(J) are read at: the sampled inflow less the disc's own induction "
+          "there (effective) or the sampled inflow itself (total)",
+          "effective: open-water curves are given against the undisturbed stream, and in 2-D the disc's own "
+          "induction one diameter ahead is still about 30 % of its value at the disc, which read as inflow makes the "
+          "thrust 6-8 % low (docs/flow.md, open_water); total is the uncorrected reading, kept for comparison",
+          _FLOW, choices=("effective", "total")),
     Param("flow.damping.zone_aft", "double", 0.0, "m", "width of the wave-absorbing zone at the aft (x-min) boundary",
           "off: the paper's domain has none (its aft boundary is a zero-velocity inlet); widen it to absorb waves "
           "the hull radiates aft in long swims", _FLOW, min=0.0, max=250.0),

@@ -21,6 +21,12 @@ GROUND_PRESSURE = "tire_ground_pressure_Pa"
 PATCH_MIN_DIMENSION = "tire_patch_min_dimension_m"  # b = min(l_t, b_ti)
 PROP_ON = "prop_on"  # per propeller
 PROP_RPM = "prop_rpm"  # per propeller
+# The linear model's handling (handling.enabled): per wheel, and two single values.
+STEER_ANGLE = "wheel_steer_angle_rad"  # about the hull's z, positive to the left
+SLIP_ANGLE = "wheel_slip_angle_rad"  # positive when the wheel slides to its left
+LATERAL_FORCE = "wheel_lateral_force_N"  # along the wheel's lateral axis in the road plane, positive to its left
+STEERING_WHEEL_ANGLE = "steering_wheel_angle_rad"  # one value: the road-wheel angle times the steering ratio
+DRIVE_FORCE = "drive_force_N"  # one value: the speed controller's total drive force
 
 # Step done (/egress/step_done): statistics of the flow/6DOF step.
 RIGID_ITERATIONS = "rigid_body_iterations"

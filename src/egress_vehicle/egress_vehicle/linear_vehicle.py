@@ -7,7 +7,9 @@ integrates: each wheel's vertical suspension force on the wheel is
 jounce), its longitudinal force ``F_x = -k_h Δx - c_h Δẋ``, and the tyre
 pushes the wheel along the substrate normal with ``F_N = max(0, k_t d + c_t ḋ)``
 for an overlap ``d > 0`` (a point-contact tyre, ride paper Fig. 2). The wheels
-roll freely: no tractive force, spin ``ω = v_t / (R_w - d)``.
+roll freely: no tractive force, spin ``ω = v_t / (R_w - d)``. With
+``handling.enabled`` the front wheels steer and the tyres add their lateral and
+drive forces in the road plane (:mod:`.handling`).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from egress_msgs_py import telemetry as tm
 from egress_msgs_py.payloads import BodyStates, VehicleLoads
 
 from . import penetration
+from .handling import Handling, HandlingConfig
 from .penetration import DeflectionLimit
 from .substrate import Substrate
 
@@ -51,6 +54,8 @@ class LinearConfig:
     """Initial forward speed, for the initial spin rates."""
     deflection_limit: DeflectionLimit
     """The largest tyre deflection a run allows (``divergence.tire_deflection_ratio`` x the wheel radius)."""
+    handling: HandlingConfig | None = None
+    """Steering, lateral tyre forces and drive (``handling.enabled``), or None: the wheels roll freely."""
 
     @classmethod
     def from_params(cls, p: Mapping[str, Any]) -> LinearConfig:
@@ -60,7 +65,8 @@ class LinearConfig:
                    horizontal_k_Npm=p["linear.horizontal_k_Npm"], horizontal_c_Nspm=p["linear.horizontal_c_Nspm"],
                    tire_k_Npm=p["linear.tire_k_Npm"], tire_c_Nspm=p["linear.tire_c_Nspm"],
                    substrate=Substrate.from_params(p), initial_speed_mps=p["init.speed_mps"],
-                   deflection_limit=DeflectionLimit.from_params(p))
+                   deflection_limit=DeflectionLimit.from_params(p),
+                   handling=HandlingConfig.from_params(p) if p["handling.enabled"] else None)
 
 
 class LinearVehicle:
@@ -76,6 +82,7 @@ class LinearVehicle:
         self.substrate = c.substrate
         self._initial_speed = c.initial_speed_mps
         self.deflection_limit = c.deflection_limit
+        self.handling = None if c.handling is None else Handling(c.handling)
         self.contact_force = np.zeros((self.n, 3))
         """The substrate's force on each wheel centre at the last step (normal and tractive, no buoyancy), world, N."""
         self.contact_point = np.zeros((self.n, 3))
@@ -86,12 +93,11 @@ class LinearVehicle:
         return np.full(self.n, self._initial_speed / self.radius)
 
     def step(self, s: BodyStates, dt: float) -> tuple[VehicleLoads, dict[str, np.ndarray]]:
-        """Loads for the states at t_k (``dt`` is unused: the model has no internal state).
+        """Loads for the states at t_k (``dt`` advances the handling's driver and speed loop, if any).
 
         Raises:
             BodyInSubstrate: a tyre deflected beyond its limit, or the hull inside the substrate.
         """
-        del dt
         c = self.substrate.contact(s.wheel_position, self.radius)
         penetration.check(self.substrate, c, s, self.deflection_limit)
         d = np.where(c.in_contact, c.overlap, 0.0)
@@ -103,6 +109,10 @@ class LinearVehicle:
                                 -self.k_s * travel[:, 1] - self.c_s * rate[:, 1]])
         self.contact_force = c.normal * f_n[:, None]
         self.contact_point = c.point
+        hull_torque, handling_channels = np.zeros(3), {}
+        if self.handling is not None:
+            road_force, hull_torque, handling_channels = self.handling.forces(s, c, f_n, dt)
+            self.contact_force = self.contact_force + road_force
         v_t = np.einsum("ij,ij->i", c.tangent, s.wheel_velocity)
         omega = v_t / (self.radius - d)
         loads = VehicleLoads(
@@ -114,7 +124,7 @@ class LinearVehicle:
             suspension_force=susp,
             suspension_stiffness=np.tile([self.k_h, self.k_s], (self.n, 1)).astype(float),
             suspension_damping=np.tile([self.c_h, self.c_s], (self.n, 1)).astype(float),
-            hull_torque=np.zeros(3), wheel_spin_rate=omega, prop_on=np.zeros(0), prop_rpm=np.zeros(0),
+            hull_torque=hull_torque, wheel_spin_rate=omega, prop_on=np.zeros(0), prop_rpm=np.zeros(0),
         )
         telemetry = {
             tm.NORMAL_FORCE: f_n,
@@ -122,5 +132,6 @@ class LinearVehicle:
             tm.SUSPENSION_STROKE: travel[:, 1].copy(),
             tm.SPIN_RATE: omega,
             tm.IN_CONTACT: pressing.astype(float),
+            **handling_channels,
         }
         return loads, telemetry

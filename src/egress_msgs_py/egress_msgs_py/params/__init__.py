@@ -347,9 +347,9 @@ def read_scenario(path: str | Path) -> dict[str, Any]:
 
 
 def _build() -> Schema:
-    from . import core, flow, rules, wong  # here, not at the top: the tables import Param from this module
+    from . import core, flow, handling, rules, wong  # here, not at the top: the tables import Param from this module
 
-    return Schema([*core.PARAMS, *wong.PARAMS, *flow.PARAMS], rules.RULES)
+    return Schema([*core.PARAMS, *wong.PARAMS, *flow.PARAMS, *handling.PARAMS], rules.RULES)
 
 
 SCHEMA = _build()

@@ -11,20 +11,24 @@ section   length, m  lane width, m              lane centre, y - y0
 ========  =========  =========================  ======================================
 1         15         1.1 w + 0.25               0
 2         30         (free: the lane change)
-3         25         1.2 w + 0.25               (1.2 w + 0.25) / 2 + 3.5
+3         25         1.2 w + 0.25               offset (3.5)
 4         25         (free: the return)
 5         15         1.3 w + 0.25               ((1.3 w + 0.25) - (1.1 w + 0.25)) / 2
 ========  =========  =========================  ======================================
 
-Section 5's lane shares its right-hand boundary with section 1's, and section 3's right-hand boundary lies
-3.5 m left of section 1's centre line. These are the numbers of the ISO 3888-1 layout as Project Chrono
-programs it (``ISO3888_Helper`` of its HMMWV double-lane-change demo, projectchrono/chrono); the standard
-itself was not read. Cones stand on the lane boundaries of sections 1, 3 and 5, ``cone_spacing_m`` apart
+Section 5's lane shares its right-hand boundary with section 1's. The standard itself was not read: the
+section lengths, the lane widths and section 5's alignment are those two public implementations agree on
+(Project Chrono's ``ISO3888_Helper`` of its HMMWV double-lane-change demo, projectchrono/chrono, and
+MathWorks' Simscape Vehicle Templates, ``sm_car_trajectory_double_lane_change_iso3888.m``). They read the
+3.5 m offset differently: MathWorks as the distance between the centre lines of sections 1 and 3 (used
+here, ``offset_m``), Chrono as the distance from section 1's centre line to section 3's right-hand
+boundary, which puts section 3's centre (1.2 w + 0.25) / 2 = 1.15 m further out for w = 1.5 m
+(``offset_m = 3.5 + (1.2 w + 0.25) / 2``). Cones stand on the lane boundaries of sections 1, 3 and 5, ``cone_spacing_m`` apart
 along each boundary including both ends.
 
-The driver follows the polyline through the lane centres: straight in sections 1, 3 and 5 and straight
-lines across sections 2 and 4, extended by ``lead_m`` before the entry and after the exit; its preview
-rounds the corners.
+The driver follows a centre line through the lane centres: straight in sections 1, 3 and 5, joined across
+sections 2 and 4 by raised cosines (our choice: the standard prescribes the cones, not a path), extended by
+``lead_m`` before the entry and after the exit.
 """
 
 from __future__ import annotations
@@ -38,7 +42,7 @@ import numpy as np
 SECTION_LENGTHS_M = (15.0, 30.0, 25.0, 25.0, 15.0)
 """Lengths of ISO 3888-1's five sections, m."""
 OFFSET_M = 3.5
-"""ISO 3888-1: lateral distance from section 1's centre line to section 3's right-hand boundary, m."""
+"""ISO 3888-1's lateral offset of section 3, read as the distance between the centre lines of sections 1 and 3, m."""
 
 
 def lane_widths(vehicle_width_m: float) -> tuple[float, float, float]:
@@ -69,6 +73,7 @@ class DoubleLaneChange:
     vehicle_width_m: float
     x0: float
     y0: float = 0.0
+    offset_m: float = OFFSET_M
     cone_spacing_m: float = 2.5
     lead_m: float = 200.0
 
@@ -76,7 +81,8 @@ class DoubleLaneChange:
     def from_params(cls, p: Mapping[str, Any]) -> DoubleLaneChange:
         """The course of ``handling.vehicle_width_m`` and ``handling.course_start_x_m``, its entry lane centred
         on the vehicle's initial y."""
-        return cls(p["handling.vehicle_width_m"], p["handling.course_start_x_m"], p["init.hull_position_m"][1])
+        return cls(p["handling.vehicle_width_m"], p["handling.course_start_x_m"], p["init.hull_position_m"][1],
+                   p["handling.course_offset_m"])
 
     @property
     def lanes(self) -> tuple[Lane, Lane, Lane]:
@@ -84,7 +90,7 @@ class DoubleLaneChange:
         w1, w3, w5 = lane_widths(self.vehicle_width_m)
         l1, l2, l3, l4, l5 = SECTION_LENGTHS_M
         x = self.x0 + np.cumsum([0.0, l1, l2, l3, l4, l5])
-        c3 = self.y0 + w3 / 2 + OFFSET_M
+        c3 = self.y0 + self.offset_m
         c5 = self.y0 + (w5 - w1) / 2
         return (Lane(x[0], x[1], self.y0 - w1 / 2, self.y0 + w1 / 2),
                 Lane(x[2], x[3], c3 - w3 / 2, c3 + w3 / 2),
@@ -104,11 +110,22 @@ class DoubleLaneChange:
                 out.append(np.column_stack([xs, np.full_like(xs, y)]))
         return np.concatenate(out)
 
-    def waypoints(self) -> np.ndarray:
-        """(k, 2) world (x, y) of the centre-line polyline the driver follows."""
+    def waypoints(self, spacing_m: float = 0.5) -> np.ndarray:
+        """(k, 2) world (x, y) of the centre line the driver follows, ``spacing_m`` apart in x."""
         a, b, c = self.lanes
-        return np.array([[a.x_start - self.lead_m, a.centre], [a.x_end, a.centre], [b.x_start, b.centre],
-                         [b.x_end, b.centre], [c.x_start, c.centre], [c.x_end + self.lead_m, c.centre]])
+        x = np.arange(a.x_start - self.lead_m, c.x_end + self.lead_m + spacing_m / 2, spacing_m)
+        return np.column_stack([x, self.centre_y(x)])
+
+    def centre_y(self, x: np.ndarray) -> np.ndarray:
+        """The centre line's y at world x: the lanes' centres, joined across sections 2 and 4 by raised cosines
+        (zero slope at both ends, so the path enters each lane straight)."""
+        a, b, c = self.lanes
+
+        def blend(x0: float, x1: float, y0: float, y1: float) -> np.ndarray:
+            u = np.clip((np.asarray(x, dtype=float) - x0) / (x1 - x0), 0.0, 1.0)
+            return (y1 - y0) * 0.5 * (1.0 - np.cos(np.pi * u))
+
+        return a.centre + blend(a.x_end, b.x_start, a.centre, b.centre) + blend(b.x_end, c.x_start, b.centre, c.centre)
 
     def lane_at(self, x: float) -> Lane | None:
         """The coned lane at world x, or None between lanes and outside the course."""

@@ -342,7 +342,11 @@ EVALUATORS: dict[str, type[Outcome]] = {"none": Outcome, "drop_test": DropTest, 
 
 def make(params: Mapping[str, Any]) -> Outcome:
     """The evaluator ``outcome.kind`` names."""
+    from .handling_outcome import HandlingManoeuvre  # here: it subclasses Outcome of this module
+
+    evaluators = {**EVALUATORS, "handling": HandlingManoeuvre}
     kind = params["outcome.kind"]
-    if kind not in EVALUATORS:
-        raise ConfigError(f"outcome.kind '{kind}' has no evaluator yet; available: {', '.join(EVALUATORS)}")
-    return EVALUATORS[kind].from_params(params)
+    if kind not in evaluators:
+        raise ConfigError(f"outcome.kind '{kind}' has no evaluator yet; available: {', '.join(evaluators)}")
+    return evaluators[kind].from_params(params)
+

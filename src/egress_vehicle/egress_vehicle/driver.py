@@ -4,12 +4,16 @@ model's front wheel (the steering-wheel angle over the steering ratio).
 * :class:`StepSteer`: the steering wheel turned from 0 to its angle at a constant rate over ``rise_s``
   from ``start_s`` and held (ISO 7401's step steer input; the constant-steer turn with ``rise_s`` long).
 * :class:`PurePursuit`: follows a path given as waypoints (Coulter, "Implementation of the pure pursuit
-  path tracking algorithm", CMU-RI-TR-92-01, 1992). The goal point lies a preview distance
-  ``L_d = max(L_min, v T_p)`` ahead along the path from the point nearest the rear axle's centre; the
-  front wheel is set to the angle of the circle through the rear axle that reaches it,
-  ``δ = atan(2 L sin η / l_d)`` (η the goal's bearing from the heading, l_d its distance, L the
-  wheelbase). A preview time is how a human driver's look-ahead is usually described (MacAdam, 1981,
-  IEEE Trans. SMC 11(6); about 0.5-1.5 s).
+  path tracking algorithm", CMU-RI-TR-92-01, 1992), from a predicted position: the rear axle's centre
+  moved ``v T_lag`` along the heading, where the vehicle will be once its lateral response (tyre force
+  and yaw build-up) has caught up with a steering input. The goal point lies a preview distance
+  ``L_d = max(L_min, v T_p)`` ahead along the path from the path point nearest that position; the front
+  wheel is set to the angle of the circle through it that reaches the goal, ``δ = atan(2 L sin η / l_d)``
+  (η the goal's bearing from the heading, l_d its distance, L the wheelbase). Pure pursuit's law is
+  kinematic: without the prediction (T_lag = 0) the vehicle's lag makes it overshoot a 70 km/h lane
+  change by most of a lane width (docs/ride.md). Preview and prediction times are how human drivers'
+  steering is described (MacAdam, "Application of an optimal preview control for simulation of
+  closed-loop automobile driving", IEEE Trans. SMC 11(6), 1981: preview 0.5-1.5 s, delays 0.1-0.3 s).
 """
 
 from __future__ import annotations
@@ -38,6 +42,7 @@ class PurePursuit:
         wheelbase_m: L.
         rear_axle_x_m: the rear axle's x in the hull frame (the point that follows the path).
         preview_time_s, min_preview_m: T_p and L_min.
+        lag_s: T_lag, how far ahead the position the pursuit starts from is predicted.
         max_angle_rad: the largest road-wheel angle the steering reaches.
     """
 
@@ -47,7 +52,7 @@ class PurePursuit:
     """The window of arc length about the last nearest point searched at each step, m."""
 
     def __init__(self, waypoints: np.ndarray, wheelbase_m: float, rear_axle_x_m: float, preview_time_s: float,
-                 min_preview_m: float, max_angle_rad: float):
+                 min_preview_m: float, lag_s: float, max_angle_rad: float):
         w = np.asarray(waypoints, dtype=float)
         seg = np.linalg.norm(np.diff(w, axis=0), axis=1)
         s_nodes = np.concatenate([[0.0], np.cumsum(seg)])
@@ -55,6 +60,7 @@ class PurePursuit:
         self.path = np.column_stack([np.interp(self.s, s_nodes, w[:, 0]), np.interp(self.s, s_nodes, w[:, 1])])
         self.wheelbase, self.rear_x = wheelbase_m, rear_axle_x_m
         self.preview_time, self.min_preview, self.max_angle = preview_time_s, min_preview_m, max_angle_rad
+        self.lag = lag_s
         self.index: int | None = None
         """The index of the nearest path point at the last step."""
 
@@ -72,7 +78,7 @@ class PurePursuit:
     def steer(self, t_s: float, position: np.ndarray, yaw_rad: float, speed_mps: float) -> float:
         del t_s
         heading = np.array([np.cos(yaw_rad), np.sin(yaw_rad)])
-        rear = np.asarray(position[:2], dtype=float) + self.rear_x * heading
+        rear = np.asarray(position[:2], dtype=float) + (self.rear_x + speed_mps * self.lag) * heading
         i = self.nearest(rear)
         preview = max(self.min_preview, speed_mps * self.preview_time)
         goal = self.path[min(len(self.s) - 1, i + int(round(preview / self.SPACING_M)))]

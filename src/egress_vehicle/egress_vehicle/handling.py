@@ -58,6 +58,7 @@ class HandlingConfig:
     step_rise_s: float
     preview_time_s: float
     min_preview_m: float
+    driver_lag_s: float
     waypoints: np.ndarray | None
     """The path the pure-pursuit driver follows, world (x, y), (k, 2); None for the step steer."""
 
@@ -75,6 +76,7 @@ class HandlingConfig:
                    driver=p["handling.driver"], step_angle_rad=np.radians(p["handling.step_angle_deg"]),
                    step_start_s=p["handling.step_start_s"], step_rise_s=p["handling.step_rise_s"],
                    preview_time_s=p["handling.preview_time_s"], min_preview_m=p["handling.min_preview_m"],
+                   driver_lag_s=p["handling.driver_lag_s"],
                    waypoints=handling_course.path_of(p))
 
 
@@ -91,7 +93,7 @@ class Handling:
             self.driver = StepSteer(c.step_angle_rad / c.steering_ratio, c.step_start_s, c.step_rise_s)
         else:
             self.driver = PurePursuit(c.waypoints, self.wheelbase, self.rear_x, c.preview_time_s, c.min_preview_m,
-                                      c.max_road_wheel_angle_rad)
+                                      c.driver_lag_s, c.max_road_wheel_angle_rad)
 
     def forces(self, s: BodyStates, contact: Contact, f_n: np.ndarray, dt: float
                ) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:

@@ -99,13 +99,15 @@ def test_step_steer_and_pure_pursuit():
     step = StepSteer(0.02, 1.0, 0.1)
     assert [step.steer(t, None, 0.0, 0.0) for t in (0.9, 1.05, 2.0)] == pytest.approx([0.0, 0.01, 0.02])
     # On a straight path 1 m to the left, the goal 10 m ahead from the rear axle: δ = atan(2 L sin η / l_d).
-    pp = PurePursuit(np.array([[-100.0, 1.0], [100.0, 1.0]]), 1.6, -0.9, 0.5, 3.0, np.radians(30))
+    pp = PurePursuit(np.array([[-100.0, 1.0], [100.0, 1.0]]), 1.6, -0.9, 0.5, 3.0, 0.0, np.radians(30))
     delta = pp.steer(0.0, np.array([0.9, 0.0]), 0.0, 20.0)
     l_d = math.hypot(10.0, 1.0)
     assert delta == pytest.approx(math.atan(2 * 1.6 * (1.0 / l_d) / l_d), rel=1e-3)
+    lagged = PurePursuit(np.array([[-100.0, 1.0], [100.0, 1.0]]), 1.6, -0.9, 0.5, 3.0, 0.25, np.radians(30))
+    assert lagged.steer(0.0, np.array([-4.1, 0.0]), 0.0, 20.0) == pytest.approx(delta, rel=1e-9)  # 5 m behind
     # On a circle of radius R the pursuit's angle is the kinematic L / R.
     from egress_msgs_py.handling_course import circle_waypoints
-    pp = PurePursuit(circle_waypoints(40.0, (0.0, 40.0), -np.pi / 2), 1.6, -0.9, 0.2, 3.0, np.radians(30))
+    pp = PurePursuit(circle_waypoints(40.0, (0.0, 40.0), -np.pi / 2), 1.6, -0.9, 0.2, 3.0, 0.0, np.radians(30))
     assert pp.steer(0.0, np.array([0.9, 0.0]), 0.0, 20.0) == pytest.approx(math.atan(1.6 / 40.0), rel=2e-3)
 
 

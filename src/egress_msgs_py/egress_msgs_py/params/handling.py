@@ -6,7 +6,7 @@ The ride paper (its Table 1) gives no tyre, steering or driver data; every defau
 
 from __future__ import annotations
 
-from ..handling_course import SECTION_LENGTHS_M
+from ..handling_course import OFFSET_M, SECTION_LENGTHS_M
 from . import Param
 
 V, S = "vehicle", "supervisor"
@@ -55,11 +55,18 @@ PARAMS = [
           "after the start has settled", VS, min=0.0, max=3600.0),
     Param("handling.step_rise_s", "double", 0.1, "s", "step steer: time to reach the angle (constant rate)",
           "ISO 7401 asks for the step within 0.15 s (0.2-0.5 s is usual with a robot)", VS, min=0.0, max=100.0),
-    Param("handling.preview_time_s", "double", 0.7, "s",
+    Param("handling.preview_time_s", "double", 0.4, "s",
           "pure-pursuit driver: preview distance over speed (the goal point this far ahead along the path)",
-          "0.5-1.5 s is a human driver's preview (MacAdam 1981); shorter follows the lane change's corners "
-          "closer but excites the yaw mode: 0.7 s keeps the 70 km/h lane change in its lanes (docs/ride.md)",
+          "with handling.driver_lag_s the goal lies 0.7 s ahead, within a human driver's 0.5-1.5 s (MacAdam "
+          "1981); of the pairs tried (preview 0.4-0.6 s, lag 0.25-0.35 s) only this one keeps the 70 km/h "
+          "double lane change inside every lane: longer previews run wide, shorter ones overshoot (docs/ride.md)",
           (V,), min=0.01, max=10.0),
+    Param("handling.driver_lag_s", "double", 0.3, "s",
+          "pure-pursuit driver: the pursuit starts from the rear axle's position predicted this far ahead "
+          "(speed times this, along the heading)",
+          "the lateral response's lag at 70 km/h (the step steer's yaw rate reaches 90 % of its final value "
+          "in about 0.3 s; docs/ride.md); 0 is Coulter's pure pursuit, which overshoots the lane change",
+          (V,), min=0.0, max=5.0),
     Param("handling.min_preview_m", "double", 3.0, "m", "pure-pursuit driver: the shortest preview distance",
           "about two wheelbases: the pursuit stays stable at low speed", (V,), min=0.1, max=1000.0),
     Param("handling.vehicle_width_m", "double", 1.5, "m",
@@ -72,6 +79,11 @@ PARAMS = [
     Param("handling.course_start_x_m", "double", 50.0, "m",
           f"world x of the ISO 3888-1 course's entry (its {sum(SECTION_LENGTHS_M):g} m follow)",
           "2.5 s of straight at 70 km/h before it lets the start settle", VS, min=-1e6, max=1e6),
+    Param("handling.course_offset_m", "double", OFFSET_M, "m",
+          "ISO 3888-1 course: lateral distance between the centre lines of its sections 1 and 3 (the lane change)",
+          "the standard's 3.5 m lane offset as MathWorks' Simscape Vehicle Templates reads it; Project Chrono reads "
+          "it to section 3's right-hand boundary, 3.5 + (1.2 w + 0.25) / 2 = 4.525 m here (docs/ride.md)", VS,
+          min=0.0, max=100.0),
     Param("handling.circle_radius_m", "double", 40.0, "m", "constant-radius turn: the circle's radius",
           "SAE J266's constant-radius method uses 30-60 m", VS, min=1.0, max=1e4),
 ]

@@ -8,7 +8,8 @@
 /**:
   ros__parameters:
     run:
-      duration_s: 10.0                         # the outcome is decided once the vehicle has left the course (9.1 s)
+      duration_s: 10.0                         # the outcome is decided once the vehicle has left the course (8.3 s);
+      stop_on_outcome: false                   # the run goes on to show it settle after the exit
     vehicle:
       model: linear
       hull_mass_kg: 400.0                      # ride paper Table 1: sprung mass

@@ -100,14 +100,15 @@ class HandlingManoeuvre(Outcome):
         if tm.LATERAL_FORCE in values:
             self.lateral_force.append(np.asarray(values[tm.LATERAL_FORCE], dtype=float))
         if self.course is not None:
-            self._check_course(states.hull_position, float(rpy[2]))
+            self.check_course(t_s, states.hull_position, float(rpy[2]))
         return self._done
 
-    def _check_course(self, position: np.ndarray, yaw: float) -> None:
+    def check_course(self, t_s: float, position: np.ndarray, yaw: float) -> None:
+        """Take the pose at ``t_s`` into the course's checks (deviation, cones, lanes, the entry time)."""
         corners = self.footprint(position, yaw)
         start, end = self.course.x0, self.course.x0 + self.course.length_m
         if corners[:, 0].max() >= start and self.start_s is None:
-            self.start_s = self.rows[-1][0]
+            self.start_s = t_s
         if corners[:, 0].max() >= start and corners[:, 0].min() <= end:
             dev = handling_course.distance_to_polyline(position[:2], self.centre_line)[0]
             self.max_deviation = max(self.max_deviation, float(dev))
@@ -120,7 +121,7 @@ class HandlingManoeuvre(Outcome):
             for x, y in corners:
                 lane = self.course.lane_at(x)
                 if lane is not None and not lane.y_right <= y <= lane.y_left and self.left_lane_at is None:
-                    self.left_lane_at = self.rows[-1][0]
+                    self.left_lane_at = t_s
         self._done = bool(corners[:, 0].min() > end)
 
     def result(self) -> dict[str, Any]:

@@ -39,6 +39,7 @@ from egress_msgs_py.frames import pitch_of, quat_to_matrix
 from egress_msgs_py.ramp_profile import RampProfile
 from egress_vehicle.substrate import Substrate
 
+from . import handling_figures
 from .outcome import keel_depth
 
 if TYPE_CHECKING:  # the reader decodes ROS messages; the drawing needs only its arrays
@@ -419,7 +420,7 @@ def write_markdown(data: RunData, snaps: Sequence[Snapshot], figures: Sequence[s
         DRY_FIGURE: "the vehicle's silhouette on the substrate with its longitudinal speed u",
         HISTORIES: "distance along the ramp, speed, per-wheel F_N, F_T and slip, thrust, propellers, pitch"
                    + (" and draft" if data.params["flow.enabled"] else ""),
-    }
+    } | handling_figures.CAPTIONS
     lines += [f"- [{f}]({f}): {captions[f]}." for f in figures]
     if not data.flow:
         why = ("the water was off, `flow.enabled` false" if not data.params["flow.enabled"]
@@ -445,5 +446,7 @@ def write_report(data: RunData, out: Path, times: Sequence[float] | None = None)
         silhouette_figure(data, snaps, out / DRY_FIGURE)
     time_histories_figure(data, snaps, out / HISTORIES)
     figures.append(HISTORIES)
+    if data.params["handling.enabled"]:
+        figures += handling_figures.draw(data, out)
     write_markdown(data, snaps, figures, out / "report.md")
     return [out / f for f in figures] + [out / "report.md"]

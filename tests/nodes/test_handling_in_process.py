@@ -25,7 +25,7 @@ def test_steady_yaw_rate_gain_and_understeer_gradient_match_the_single_track_mod
     ref = SingleTrack.of(step.params)
     gain = ref.yaw_rate_gain(steady["speed_mps"])
     print(json.dumps(steady), f"closed form: gain {gain:.4f} 1/s, K {np.degrees(ref.understeer_gradient) * 9.81:.4f} deg/g")
-    assert ref.understeer_gradient == pytest.approx(9.8e-5, rel=0.02)       # 0.056 deg/g: nearly neutral
+    assert ref.understeer_gradient == pytest.approx(9.96e-5, rel=0.01)      # 0.056 deg/g: nearly neutral
     assert steady["lateral_acceleration_mps2"] == pytest.approx(0.80, abs=0.02)
     assert steady["yaw_rate_gain_per_s"] == pytest.approx(gain, rel=0.05)
     assert steady["understeer_gradient_rad_per_mps2"] == pytest.approx(ref.understeer_gradient, rel=0.05)

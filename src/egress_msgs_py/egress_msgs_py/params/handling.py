@@ -64,8 +64,9 @@ PARAMS = [
     Param("handling.driver_lag_s", "double", 0.3, "s",
           "pure-pursuit driver: the pursuit starts from the rear axle's position predicted this far ahead "
           "(speed times this, along the heading)",
-          "the lateral response's lag at 70 km/h (the step steer's yaw rate reaches 90 % of its final value "
-          "in about 0.3 s; docs/ride.md); 0 is Coulter's pure pursuit, which overshoots the lane change",
+          "the lateral response's lag at 70 km/h: the step steer's yaw rate reaches half its final value 0.28 s "
+          "after the steering wheel starts to turn (docs/ride.md); 0 is Coulter's pure pursuit, which overshoots "
+          "the lane change",
           (V,), min=0.0, max=5.0),
     Param("handling.min_preview_m", "double", 3.0, "m", "pure-pursuit driver: the shortest preview distance",
           "about two wheelbases: the pursuit stays stable at low speed", (V,), min=0.1, max=1000.0),

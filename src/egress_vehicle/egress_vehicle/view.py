@@ -65,12 +65,14 @@ def contact_wrenches(states: BodyStates, contact_force: np.ndarray) -> list:
 
 
 def slips(states: BodyStates, channels: dict[str, np.ndarray]) -> list:
-    """Each tyre's slip as a vector in its wheel frame: x the longitudinal slip (the egress paper's i), y the
-    lateral slip (0 in this planar model); zero for a model that rolls its wheels freely (the linear model)."""
+    """Each tyre's slip as a vector in its wheel frame: x the longitudinal slip (the egress paper's i; 0 for a
+    model that rolls its wheels freely, the linear model), y the lateral slip tan α (the linear model's
+    handling; 0 otherwise)."""
     n = len(states.wheel_position)
     slip = channels.get(telemetry.SLIP, np.zeros(n))
-    return [view_msgs.vector3_stamped(states.stamp_ns, view.wheel_frame(i), np.array([s, 0.0, 0.0]))
-            for i, s in enumerate(slip)]
+    lateral = np.tan(channels.get(telemetry.SLIP_ANGLE, np.zeros(n)))
+    return [view_msgs.vector3_stamped(states.stamp_ns, view.wheel_frame(i), np.array([s, lat, 0.0]))
+            for i, (s, lat) in enumerate(zip(slip, lateral, strict=True))]
 
 
 def ground_profile(profile: RampProfile, x_centre: float) -> np.ndarray:

@@ -172,3 +172,24 @@ def test_the_yaw_balance_is_eq_10_not_eq_3_as_printed():
     assert yaw_acc == pytest.approx(eq_10 / i_sys[2, 2], rel=0.01)            # the roll-yaw product of inertia: 0.5 %
     assert eq_3 == pytest.approx(-759.3, abs=0.1)                             # the opposite sense: no emerging yaw gives it
     np.testing.assert_allclose(bodies.linear_momentum() / h, [0.0, fy.sum(), fz.sum()], rtol=1e-9, atol=1e-6)  # Eqs. 8-9
+
+
+def test_handling_needs_the_linear_model_and_the_handling_outcome_needs_handling():
+    from egress_msgs_py.params import ParameterError, read_scenario
+
+    raw = read_scenario(SCENARIOS / "handling_dlc_70kmh.yaml")
+    with pytest.raises(ParameterError, match="expected vehicle.model 'linear' and at least two axles"):
+        SCHEMA.validate({**raw, "vehicle.model": "wong"})
+    with pytest.raises(ParameterError, match="needs handling.enabled true"):
+        SCHEMA.validate({**raw, "handling.enabled": False})
+
+
+def test_the_view_shows_the_lateral_slip(flat_linear):
+    from egress_vehicle import view
+
+    vehicle, states = flat_linear
+    states.wheel_velocity[:, 1] = -0.3
+    _, tel = vehicle.step(states, 0.002)
+    msgs = view.slips(states, tel)
+    np.testing.assert_allclose([m.vector.y for m in msgs], np.tan(tel["wheel_slip_angle_rad"]), rtol=1e-12)
+    assert all(m.vector.y < 0 for m in msgs)                                   # sliding to the right

@@ -117,6 +117,21 @@ def _ramp_plate(values: Mapping[str, Any]) -> str | None:
                                 values["flow.grid.cells_x"], values["flow.domain.height"], values["flow.grid.cells_z"])
 
 
+def _handling_model(values: Mapping[str, Any]) -> str | None:
+    if not values["handling.enabled"] or (values["vehicle.model"] == "linear"
+                                          and len(set(values["vehicle.wheel_x_m"])) >= 2):
+        return None
+    return (f"handling.enabled true is not allowed with vehicle.model {values['vehicle.model']!r} and wheels at "
+            f"x = {sorted(set(values['vehicle.wheel_x_m']))} m: expected vehicle.model 'linear' and at least two "
+            "axles (the front one steers)")
+
+
+def _handling_outcome(values: Mapping[str, Any]) -> str | None:
+    if values["outcome.kind"] != "handling" or values["handling.enabled"]:
+        return None
+    return "outcome.kind 'handling' needs handling.enabled true (the steering, tyre forces and driver it reports on)"
+
+
 RULES = (
     Rule(WHEEL_ARRAYS, "one entry per wheel in each: the three lists have the same length", _wheel_arrays),
     Rule(("substrate.angle_deg", "substrate.foot_x_m", "substrate.foot_z_m", "substrate.height_m",
@@ -147,4 +162,8 @@ RULES = (
          "smaller cell count",
          lambda v: downsample_violation(v["flow.telemetry_downsample"], v["flow.grid.cells_x"],
                                         v["flow.grid.cells_z"])),
+    Rule(("handling.enabled", "vehicle.model", "vehicle.wheel_x_m"),
+         "the handling (steering, lateral tyre forces, driver) runs on the linear model with at least two axles",
+         _handling_model),
+    Rule(("outcome.kind", "handling.enabled"), "the handling outcome needs handling.enabled", _handling_outcome),
 )

@@ -136,11 +136,11 @@ class DoubleLaneChange:
 
 
 def circle_waypoints(radius_m: float, centre: tuple[float, float], start_angle_rad: float,
-                     segment_m: float = 0.5, turns: float = 3.0) -> np.ndarray:
+                     segment_m: float = 0.5) -> np.ndarray:
     """(k, 2) points on a counter-clockwise circle (a left turn) from ``start_angle_rad``, about ``segment_m``
-    apart, over ``turns`` turns."""
-    n = max(8, int(np.ceil(turns * 2 * np.pi * radius_m / segment_m)))
-    phi = start_angle_rad + np.linspace(0.0, turns * 2 * np.pi, n + 1)
+    apart, once round: the last point is the first (a closed path)."""
+    n = max(8, int(np.ceil(2 * np.pi * radius_m / segment_m)))
+    phi = start_angle_rad + np.linspace(0.0, 2 * np.pi, n + 1)
     return np.column_stack([centre[0] + radius_m * np.cos(phi), centre[1] + radius_m * np.sin(phi)])
 
 

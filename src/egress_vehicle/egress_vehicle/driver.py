@@ -56,6 +56,8 @@ class PurePursuit:
         w = np.asarray(waypoints, dtype=float)
         seg = np.linalg.norm(np.diff(w, axis=0), axis=1)
         s_nodes = np.concatenate([[0.0], np.cumsum(seg)])
+        self.closed = bool(np.allclose(w[0], w[-1]))
+        """A closed path (its last waypoint on its first, e.g. a circle) is driven round and round."""
         self.s = np.arange(0.0, s_nodes[-1], self.SPACING_M)
         self.path = np.column_stack([np.interp(self.s, s_nodes, w[:, 0]), np.interp(self.s, s_nodes, w[:, 1])])
         self.wheelbase, self.rear_x = wheelbase_m, rear_axle_x_m
@@ -64,15 +66,21 @@ class PurePursuit:
         self.index: int | None = None
         """The index of the nearest path point at the last step."""
 
+    def _along(self, index: int, offset: int) -> int:
+        """The path index ``offset`` points on from ``index``: round a closed path, held at an open one's ends."""
+        n = len(self.s)
+        return (index + offset) % n if self.closed else min(n - 1, max(0, index + offset))
+
     def nearest(self, point: np.ndarray) -> int:
         """Index of the path point nearest ``point``, searched in the window about the last one (all at first)."""
         if self.index is None:
-            lo, hi = 0, len(self.s)
+            candidates = np.arange(len(self.s))
         else:
-            lo = max(0, self.index + int(self.SEARCH_M[0] / self.SPACING_M))
-            hi = min(len(self.s), self.index + int(self.SEARCH_M[1] / self.SPACING_M) + 1)
-        d = np.sum((self.path[lo:hi] - point) ** 2, axis=1)
-        self.index = lo + int(np.argmin(d))
+            lo, hi = (int(m / self.SPACING_M) for m in self.SEARCH_M)
+            k, n = self.index + np.arange(lo, hi + 1), len(self.s)
+            candidates = k % n if self.closed else np.unique(np.clip(k, 0, n - 1))
+        d = np.sum((self.path[candidates] - point) ** 2, axis=1)
+        self.index = int(candidates[int(np.argmin(d))])
         return self.index
 
     def steer(self, t_s: float, position: np.ndarray, yaw_rad: float, speed_mps: float) -> float:
@@ -81,7 +89,7 @@ class PurePursuit:
         rear = np.asarray(position[:2], dtype=float) + (self.rear_x + speed_mps * self.lag) * heading
         i = self.nearest(rear)
         preview = max(self.min_preview, speed_mps * self.preview_time)
-        goal = self.path[min(len(self.s) - 1, i + int(round(preview / self.SPACING_M)))]
+        goal = self.path[self._along(i, int(round(preview / self.SPACING_M)))]
         to_goal = goal - rear
         l_d = float(np.hypot(*to_goal))
         if l_d < 1e-9:

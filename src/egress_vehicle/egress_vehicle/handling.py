@@ -59,8 +59,8 @@ class HandlingConfig:
     preview_time_s: float
     min_preview_m: float
     driver_lag_s: float
-    waypoints: np.ndarray | None
-    """The path the pure-pursuit driver follows, world (x, y), (k, 2); None for the step steer."""
+    waypoints: tuple[tuple[float, float], ...] | None
+    """The path the pure-pursuit driver follows, world (x, y); None for the step steer."""
 
     @classmethod
     def from_params(cls, p: Mapping[str, Any]) -> HandlingConfig:
@@ -77,7 +77,11 @@ class HandlingConfig:
                    step_start_s=p["handling.step_start_s"], step_rise_s=p["handling.step_rise_s"],
                    preview_time_s=p["handling.preview_time_s"], min_preview_m=p["handling.min_preview_m"],
                    driver_lag_s=p["handling.driver_lag_s"],
-                   waypoints=handling_course.path_of(p))
+                   waypoints=_as_tuple(handling_course.path_of(p)))
+
+
+def _as_tuple(points: np.ndarray | None) -> tuple[tuple[float, float], ...] | None:
+    return None if points is None else tuple(map(tuple, points.tolist()))
 
 
 class Handling:

@@ -109,6 +109,10 @@ def test_step_steer_and_pure_pursuit():
     from egress_msgs_py.handling_course import circle_waypoints
     pp = PurePursuit(circle_waypoints(40.0, (0.0, 40.0), -np.pi / 2), 1.6, -0.9, 0.2, 3.0, 0.0, np.radians(30))
     assert pp.steer(0.0, np.array([0.9, 0.0]), 0.0, 20.0) == pytest.approx(math.atan(1.6 / 40.0), rel=2e-3)
+    assert pp.closed
+    pp.index = len(pp.s) - 3                                                # just before the start, once round:
+    assert pp.steer(0.0, np.array([0.9, 0.0]), 0.0, 20.0) == pytest.approx(math.atan(1.6 / 40.0), rel=2e-3)
+    assert pp.index == 0                                                    # the search and the goal wrap round
 
 
 def test_tyre_forces_put_the_overturning_moment_and_the_drive_reaction_on_the_hull(flat_linear):

@@ -1,13 +1,13 @@
 # The ride paper's 400 kg vehicle (its Table 1, the linear ride model, the wheel layout of
-# road_bounce_sweep.yaml) at 70 km/h on flat ground: a step of the steering wheel to 3 deg (0.2 deg at
-# the road wheels, steering ratio 15) at 0.5 s within 0.1 s, held (ISO 7401's step steer), the speed
-# controller holding 70 km/h. Lateral acceleration settles at 0.08 g, low enough for the linear
-# single-track model: the outcome's steady yaw-rate gain and understeer gradient over the last second
-# against its closed forms (docs/ride.md, "Handling").
+# road_bounce_sweep.yaml) at 70 km/h on flat ground: a step of the steering wheel to 3 deg (0.2 deg
+# at the road wheels, steering ratio 15) at 1.5 s, once the start has settled, within 0.1 s, held
+# (ISO 7401's step steer), the speed controller holding 70 km/h. Lateral acceleration settles at
+# 0.08 g, low enough for the linear single-track model: the outcome's steady yaw-rate gain and
+# understeer gradient over the last second against its closed forms (docs/ride.md, "Handling").
 /**:
   ros__parameters:
     run:
-      duration_s: 4.0                          # the yaw rate settles within 1.5 s of the step
+      duration_s: 5.0                          # the yaw rate settles within 2.5 s of the step
     vehicle:
       model: linear
       hull_mass_kg: 400.0                      # ride paper Table 1: sprung mass
@@ -30,7 +30,7 @@
       enabled: true
       driver: step
       step_angle_deg: 3.0
-      step_start_s: 0.5
+      step_start_s: 1.5
       step_rise_s: 0.1
     outcome:
       kind: handling

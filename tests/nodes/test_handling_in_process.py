@@ -35,7 +35,7 @@ def test_steady_yaw_rate_gain_and_understeer_gradient_match_the_single_track_mod
 
 
 def test_a_left_turn_pushes_every_tyre_left_rolls_the_hull_right_and_loads_the_right_wheels(step):
-    late = step.t_vehicle > 3.0
+    late = step.t_vehicle > 4.0
     fy = step.vehicle["wheel_lateral_force_N"][late].mean(axis=0)
     fz = step.vehicle["wheel_normal_force_N"][late].mean(axis=0)
     assert np.all(fy > 0)
@@ -47,5 +47,5 @@ def test_a_left_turn_pushes_every_tyre_left_rolls_the_hull_right_and_loads_the_r
     height = (400.0 * step.hull_position[-1, 2] + 25.0 * step.wheel_position[-1, :, 2].sum()) / mass
     assert transfer == pytest.approx(mass * a_y * height / 1.2, rel=0.05)
     roll = roll_pitch_yaw(step.hull_quaternion)[:, 0]
-    assert roll[-1] - roll[np.searchsorted(step.t, 0.5)] > 0                 # left side up: rolls out of the turn
+    assert roll[-1] - roll[np.searchsorted(step.t, 1.5)] > 0                 # left side up: rolls out of the turn
     assert step.summary["outcome"]["peak_road_wheel_angle_deg"] == pytest.approx(3.0 / 15.0, rel=1e-9)

@@ -51,8 +51,9 @@ PARAMS = [
     Param("handling.step_angle_deg", "double", 10.0, "deg", "step steer: the steering-wheel angle (positive left)",
           "small enough to keep the 70 km/h step steer in the linear range (lateral acceleration about 0.1 g)",
           VS, min=-720.0, max=720.0),
-    Param("handling.step_start_s", "double", 0.5, "s", "step steer: when the steering wheel starts to turn",
-          "after the start has settled", VS, min=0.0, max=3600.0),
+    Param("handling.step_start_s", "double", 1.5, "s", "step steer: when the steering wheel starts to turn",
+          "after the start has settled: the ride scenarios' initial state, near the static equilibrium, pitches "
+          "to its static 0.5 deg within about 1.5 s", VS, min=0.0, max=3600.0),
     Param("handling.step_rise_s", "double", 0.1, "s", "step steer: time to reach the angle (constant rate)",
           "ISO 7401 asks for the step within 0.15 s (0.2-0.5 s is usual with a robot)", VS, min=0.0, max=100.0),
     Param("handling.preview_time_s", "double", 0.4, "s",

@@ -40,6 +40,7 @@ from egress_msgs_py.frames import pitch_of, quat_to_matrix
 from egress_msgs_py.ramp_profile import RampProfile
 from egress_vehicle.substrate import Substrate
 
+from . import handling_figures
 from .outcome import keel_depth
 
 if TYPE_CHECKING:  # the reader decodes ROS messages; the drawing needs only its arrays
@@ -422,7 +423,7 @@ def write_markdown(data: RunData, snaps: Sequence[Snapshot], figures: Sequence[s
         HISTORIES: "distance along the ramp, speed, per-wheel F_N, F_T and slip, thrust, propellers, pitch"
                    + (" and draft" if data.params["flow.enabled"] else ""),
         **(more_captions or {}),
-    }
+    } | handling_figures.CAPTIONS
     lines += [f"- [{f}]({f}): {captions[f]}." for f in figures]
     if not data.flow:
         why = ("the water was off, `flow.enabled` false" if not data.params["flow.enabled"]
@@ -448,6 +449,8 @@ def write_report(data: RunData, out: Path, times: Sequence[float] | None = None)
         silhouette_figure(data, snaps, out / DRY_FIGURE)
     time_histories_figure(data, snaps, out / HISTORIES)
     figures.append(HISTORIES)
+    if data.params["handling.enabled"]:
+        figures += handling_figures.draw(data, out)
     from .ride_figures import draw_ride_figures  # here: it draws with this module's canvas
     ride = draw_ride_figures(data, out)
     figures += ride

@@ -1,5 +1,5 @@
-"""The ride paper's figures from a run of the linear ride model (``vehicle.model: linear``), for
-``egress report``:
+"""The ride paper's figures from a run of the linear ride model (``vehicle.model: linear``, handling off:
+a handling run gets :mod:`egress_supervisor.handling_figures`), for ``egress report``:
 
 * ``ride_histories.png`` (as its Figs. 7-8, and heave): on the road, the hull's heave, pitch and roll
   against time with the road under the front wheels of each track, and each wheel's normal force;
@@ -55,7 +55,7 @@ CAPTIONS = {
 def draw_ride_figures(data: RunData, out: Path) -> dict[str, str]:
     """Draw the figures that apply to the run into ``out``: file name -> caption (none unless the linear model)."""
     p = data.params
-    if p["vehicle.model"] != "linear":
+    if p["vehicle.model"] != "linear" or p["handling.enabled"]:     # a handling run has its own figures
         return {}
     if p["flow.enabled"]:
         float_figure(data, out / FLOAT)

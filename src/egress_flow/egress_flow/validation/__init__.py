@@ -18,11 +18,15 @@ Cases (``resolution`` meaning in brackets):
 * ``open_water`` -- the disc towed at advance ratios J from 0 to near zero thrust: K_T from the momentum
   budget and the sampled J against the B-series K_T(J), K_Q(J) [cells per diameter];
 * ``heave_decay`` -- a half-immersed circular cylinder released from a heave offset (Ito 1977) against the
-  linear 1-DOF model with the potential-flow added mass and damping of a semicircle [cells per diameter].
+  linear 1-DOF model with the potential-flow added mass and damping of a semicircle [cells per diameter];
+* ``radiation`` -- the same cylinder heaved or swayed (option ``mode``) at K R = omega^2 R / g from 0.3 to 2:
+  added mass and damping from the force, and the radiated waves, against Ursell's multipole solution
+  [cells per diameter].
 
 Each case declares its geometry, its reference and its error figures (:class:`~.common.Case`) and
 writes its outputs through :func:`~.common.report`. Command line (:mod:`.command`):
-``egress validate CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T] --out DIR``,
+``egress validate CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T] [--mode heave|sway]
+--out DIR``,
 or the same arguments to ``python -m egress_flow.validation``.
 """
 
@@ -37,14 +41,14 @@ import numpy as np
 
 from .common import read_table, write_json
 
-CASES = ("hydrostatic", "dam_break", "floating_box", "bollard_pull", "open_water", "heave_decay")
+CASES = ("hydrostatic", "dam_break", "floating_box", "bollard_pull", "open_water", "heave_decay", "radiation")
 """The cases, each the module of its name (imported when it runs: the command line needs only the names)."""
 
 DEFAULT_RESOLUTION = {"hydrostatic": 20, "dam_break": 16, "floating_box": 10, "bollard_pull": 8, "open_water": 8,
-                      "heave_decay": 8}
+                      "heave_decay": 8, "radiation": 8}
 """Resolution of each case when none is given (the coarsest of the runs of docs/flow.md)."""
 
-OPTIONS = {"dam_break": ("aspect", "t_end")}
+OPTIONS = {"dam_break": ("aspect", "t_end"), "radiation": ("mode",)}
 """The options each case takes besides the resolution (keyword arguments of its ``run_case``)."""
 
 MAX_LEVELS = 4

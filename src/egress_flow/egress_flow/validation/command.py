@@ -1,10 +1,11 @@
 """The validation command line, one for both entries: ``egress validate`` and ``python -m egress_flow.validation``.
 
-``CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T] --out DIR``: runs the case at N
-and 2N cells (``--levels K``: N to 2^(K-1) N) and reports the observed order (``--single``: at N only); N
+``CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T] [--mode heave|sway] --out DIR``:
+runs the case at N and 2N cells (``--levels K``: N to 2^(K-1) N) and reports the observed order (``--single``: at N only); N
 defaults to the case's :data:`~egress_flow.validation.DEFAULT_RESOLUTION`. ``--aspect`` and ``--t-end`` are
 options of ``dam_break`` (:data:`~egress_flow.validation.OPTIONS`): the column's height over width n^2 and
-the end of the run in its dimensionless time T = n t sqrt(g/a).
+the end of the run in its dimensionless time T = n t sqrt(g/a); ``--mode`` is ``radiation``'s, the cylinder's
+motion.
 Prints the report as JSON. Exit codes as ``egress run``'s: 0 passed, 1 a run missed its requirements,
 2 bad input (one line on stderr).
 """
@@ -31,13 +32,14 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
                     help="dam_break: column height over width n^2, 1 or 2 (default 2, the reference experiments')")
     ap.add_argument("--t-end", type=float, default=None, metavar="T",
                     help="dam_break: end at T = n t sqrt(g/a) (default: when the front nears the far wall)")
+    ap.add_argument("--mode", default=None, help="radiation: the cylinder's motion, heave or sway (default heave)")
     ap.add_argument("--out", type=Path, required=True, help="directory for CSV, PNG and result.json")
 
 
 def command(args: argparse.Namespace, prog: str) -> int:
     """Run the command for parsed arguments; ``prog`` names it in the error line. Returns the exit code."""
     resolution = DEFAULT_RESOLUTION.get(args.case, 0) if args.resolution is None else args.resolution
-    options = {k: v for k, v in (("aspect", args.aspect), ("t_end", args.t_end)) if v is not None}
+    options = {k: v for k, v in (("aspect", args.aspect), ("t_end", args.t_end), ("mode", args.mode)) if v is not None}
     try:
         if args.single:
             result = run(args.case, resolution, args.out, **options)

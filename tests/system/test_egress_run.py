@@ -251,7 +251,7 @@ def test_validate_refuses_an_unknown_case(tmp_path):
     assert res.returncode == 2 and "wave_tank" in res.stderr and "dam_break" in res.stderr
 
 
-def test_validate_refuses_an_option_of_another_case_and_a_bad_aspect(tmp_path):
+def test_validate_refuses_an_option_of_another_case_a_bad_aspect_and_a_bad_mode(tmp_path):
     res = subprocess.run([*EGRESS, "validate", "hydrostatic", "--aspect", "2", "--out", str(tmp_path)],
                          capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and "aspect" in res.stderr and "dam_break" in res.stderr
@@ -259,3 +259,6 @@ def test_validate_refuses_an_option_of_another_case_and_a_bad_aspect(tmp_path):
     res = subprocess.run([*EGRESS, "validate", "dam_break", "--aspect", "3", "--single", "--out", str(tmp_path)],
                          capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and "aspect 3 is not allowed: expected 1 or 2" in res.stderr
+    res = subprocess.run([*EGRESS, "validate", "radiation", "--mode", "roll", "--single", "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and "mode 'roll' is not allowed: expected one of heave, sway" in res.stderr

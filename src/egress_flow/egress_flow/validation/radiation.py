@@ -16,8 +16,8 @@ the waterline beam, C = 2 rho g R in heave (0 in sway), so::
 
     A = (c_s / a + C) / omega^2,      B = -c_c / (omega a),
 
-reported as A / (rho pi R^2 / 2) and B / (rho omega pi R^2 / 2) against Ursell's multipole solution
-(:mod:`.ursell`, heave and sway) and, in heave, the fit of Faltinsen's (1990) graph of ``heave_decay``.
+reported as A / (rho pi R^2 / 2) and B / (rho omega pi R^2 / 2) against the multipole solution by
+Ursell's method (:mod:`.ursell`, heave and sway) and, in heave, the fit of Faltinsen's (1990) graph of ``heave_decay``.
 Two wave probes midway between the cylinder and the damping zones give the radiated wave amplitude over
 the motion's amplitude (the free-surface height's fitted first harmonic), against Ursell's.
 
@@ -77,8 +77,8 @@ CASE = Case(
     geometry={"radius_m": R, "amplitude_m": AMPLITUDE, "frequencies_KR": list(FREQUENCIES),
               "tank": "per frequency in its wavelength lambda: water, open water either side and air "
                       "max(lambda/2, 3D), max(lambda/2, 3D), 1.5D; damping zones max(lambda, 3D) at 2 omega"},
-    reference="Ursell's (1949) multipole solution for the semicircle in heave and sway, deep water (and, in heave, "
-              "Faltinsen 1990's graph, fitted)",
+    reference="the multipole solution for the semicircle in deep water by Ursell's (1949) method, heave and its "
+              "antisymmetric counterpart in sway (and, in heave, Faltinsen 1990's graph, fitted)",
     resolution_meaning="cells across the cylinder diameter D = 0.1524 m",
     requirements={"added_mass_rel_error": 0.15, "damping_rel_error": 0.15},
     reference_data=(REFERENCE_FILE,),

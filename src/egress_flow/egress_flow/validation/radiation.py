@@ -17,7 +17,8 @@ the waterline beam, C = 2 rho g R in heave (0 in sway), so::
     A = (c_s / a + C) / omega^2,      B = -c_c / (omega a),
 
 reported as A / (rho pi R^2 / 2) and B / (rho omega pi R^2 / 2) against the multipole solution by
-Ursell's method (:mod:`.ursell`, heave and sway) and, in heave, the fit of Faltinsen's (1990) graph of ``heave_decay``.
+Ursell's method (:mod:`.ursell`, heave and sway) and, in heave, the fit of Faltinsen's (1990) graph of
+``heave_decay``.
 Two wave probes midway between the cylinder and the damping zones give the radiated wave amplitude over
 the motion's amplitude (the free-surface height's fitted first harmonic), against Ursell's.
 
@@ -108,14 +109,20 @@ def waves_damping(k_r: np.ndarray, wave_ratio: np.ndarray) -> np.ndarray:
     return 2.0 * (np.asarray(wave_ratio) / np.asarray(k_r)) ** 2 / np.pi
 
 
+def harmonic(t: np.ndarray, y: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarray]:
+    """c_s and c_c of the least-squares fit y = c_0 + c_s sin(omega t) + c_c cos(omega t) (y: one column or more)."""
+    basis = np.column_stack([np.ones_like(t), np.sin(omega * t), np.cos(omega * t)])
+    (_, c_s, c_c), *_ = np.linalg.lstsq(basis, y, rcond=None)
+    return c_s, c_c
+
+
 def fit_coefficients(t: np.ndarray, force: np.ndarray, omega: float, amplitude: float, stiffness: float,
                      area: float, rho: float) -> tuple[float, float]:
-    """A33 / (rho area) and B33 / (rho omega area) of the least-squares fit F = F_0 + c_s sin + c_c cos."""
-    basis = np.column_stack([np.ones_like(t), np.sin(omega * t), np.cos(omega * t)])
-    (_, c_s, c_c), *_ = np.linalg.lstsq(basis, force, rcond=None)
-    a33 = (c_s / amplitude + stiffness) / omega**2
-    b33 = -c_c / (omega * amplitude)
-    return float(a33 / (rho * area)), float(b33 / (rho * omega * area))
+    """A / (rho area) and B / (rho omega area) from the force's first harmonic (:func:`harmonic`)."""
+    c_s, c_c = harmonic(t, force, omega)
+    a = (c_s / amplitude + stiffness) / omega**2
+    b = -c_c / (omega * amplitude)
+    return float(a / (rho * area)), float(b / (rho * omega * area))
 
 
 def motion(t: float, omega: float, amplitude: float) -> float:
@@ -128,6 +135,8 @@ def run_frequency(k_r: float, resolution: int, mode: str = "heave", amplitude: f
                   reach: float = 1.0) -> dict:
     """Move the cylinder in ``mode`` at K R = ``k_r``; returns the force series and the fitted coefficients
     (``amplitude`` and the tank's ``reach``, :func:`tank`, other than the case's for the checks of docs/flow.md)."""
+    if mode not in MODES:
+        raise ValueError(f"mode {mode!r} is not allowed: expected one of {', '.join(MODES)}")
     t_k = tank(k_r, Fluids().gravity, reach)
     cfg = FlowConfig(length=t_k["length"], height=t_k["height"], cells_x=round(t_k["length"] / D * resolution),
                      cells_z=round(t_k["height"] / D * resolution), water_level=t_k["water_depth"], front="wall",
@@ -163,9 +172,7 @@ def run_frequency(k_r: float, resolution: int, mode: str = "heave", amplitude: f
     late = fit_coefficients(t_a[start + half:], f_a[start + half:], *args)
     t_end = np.arange(1, steps + 1) * dt  # the levels are those at each step's end
     eta = np.array(levels)[start:]
-    basis = np.column_stack([np.ones(eta.shape[0]), np.sin(omega * t_end[start:]), np.cos(omega * t_end[start:])])
-    c, *_ = np.linalg.lstsq(basis, eta, rcond=None)
-    wave_ratio = float(np.mean(np.hypot(c[1], c[2]))) / amplitude
+    wave_ratio = float(np.mean(np.hypot(*harmonic(t_end[start:], eta, omega)))) / amplitude
     return {"k_r": k_r, "omega": omega, "period_s": period, "added_mass": whole[0], "damping": whole[1],
             "early": early, "late": late, "wave_amplitude_ratio": wave_ratio, "t_s": t_a, "force_Npm": f_a, "tank": t_k,
             "cells": cfg.cells_x * cfg.cells_z, "volume_drift": r.volume_drift}
@@ -174,8 +181,6 @@ def run_frequency(k_r: float, resolution: int, mode: str = "heave", amplitude: f
 def run_case(resolution: int, out: Path, mode: str = "heave", frequencies: tuple[float, ...] = FREQUENCIES) -> dict:
     """Move the cylinder in ``mode`` (heave or sway) at each of ``frequencies`` (K R); write coefficients.csv,
     the force series of each frequency, radiation.png and result.json."""
-    if mode not in MODES:
-        raise ValueError(f"mode {mode!r} is not allowed: expected one of {', '.join(MODES)}")
     wall = time.perf_counter()
     runs = [run_frequency(k, resolution, mode) for k in frequencies]
     wall = time.perf_counter() - wall

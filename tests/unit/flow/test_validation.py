@@ -226,6 +226,18 @@ def test_radiation_sway_of_the_cylinder(tmp_path):
         run("radiation", 8, tmp_path, mode="roll")
 
 
+def test_radiation_without_a_free_surface():
+    """Heaved 4 R under the surface at K R = 2 (no waves: e^(-2 K h) = 1e-7), the cylinder's added mass is the
+    unbounded circle's rho pi R^2, 2 in the normalisation (measured 2.11 at 8 cells per D, the bottom 6 R
+    below adding about 1 %), and its damping, which should be 0, is the immersed boundary's own (measured
+    0.31: the force lags the motion by 8 degrees)."""
+    r = radiation.run_frequency(2.0, 8, depth=4.0 * radiation.R)
+    assert r["added_mass"] == pytest.approx(2.0, rel=0.1)
+    assert 0.0 < r["damping"] < 0.4
+    with pytest.raises(ValueError, match="depth -1.0 is not allowed"):
+        radiation.run_frequency(2.0, 8, depth=-1.0)
+
+
 def test_suite_interface(tmp_path):
     assert set(CASES) == {"hydrostatic", "dam_break", "floating_box", "bollard_pull", "open_water", "heave_decay",
                           "radiation"}

@@ -132,14 +132,22 @@ def motion(t: float, omega: float, amplitude: float) -> float:
 
 
 def run_frequency(k_r: float, resolution: int, mode: str = "heave", amplitude: float = AMPLITUDE,
-                  reach: float = 1.0) -> dict:
-    """Move the cylinder in ``mode`` at K R = ``k_r``; returns the force series and the fitted coefficients
-    (``amplitude`` and the tank's ``reach``, :func:`tank`, other than the case's for the checks of docs/flow.md)."""
+                  reach: float = 1.0, depth: float = 0.0) -> dict:
+    """Move the cylinder in ``mode`` at K R = ``k_r``; returns the force series and the fitted coefficients.
+
+    ``amplitude``, the tank's ``reach`` (:func:`tank`) and ``depth``, the centre's depth below the still
+    level (0: half immersed; the water that much deeper), other than the case's are the checks of
+    docs/flow.md; a cylinder deeper than R has no waterline and no restoring force.
+    """
     if mode not in MODES:
         raise ValueError(f"mode {mode!r} is not allowed: expected one of {', '.join(MODES)}")
+    if not (math.isfinite(depth) and depth >= 0.0):
+        raise ValueError(f"depth {depth!r} is not allowed: expected a finite number >= 0 (m)")
     t_k = tank(k_r, Fluids().gravity, reach)
-    cfg = FlowConfig(length=t_k["length"], height=t_k["height"], cells_x=round(t_k["length"] / D * resolution),
-                     cells_z=round(t_k["height"] / D * resolution), water_level=t_k["water_depth"], front="wall",
+    level = t_k["water_depth"] + depth
+    cfg = FlowConfig(length=t_k["length"], height=t_k["height"] + depth,
+                     cells_x=round(t_k["length"] / D * resolution),
+                     cells_z=round((t_k["height"] + depth) / D * resolution), water_level=level, front="wall",
                      damping_zones=(t_k["damping_zone"],) * 2, damping_rate=t_k["damping_rate"])
     f = cfg.fluids
     omega = math.sqrt(k_r * f.gravity / R)
@@ -147,7 +155,7 @@ def run_frequency(k_r: float, resolution: int, mode: str = "heave", amplitude: f
     dt = period / STEPS_PER_PERIOD
     heaving = mode == "heave"
     poly = circle()
-    x_c, z_c = 0.5 * cfg.length, cfg.water_level
+    x_c, z_c = 0.5 * cfg.length, cfg.water_level - depth
     solver = FlowSolver(cfg, [ImmersedBody("cylinder", poly, (x_c, z_c, 0.0))])
     steps = (START_PERIODS + FIT_PERIODS) * STEPS_PER_PERIOD
     gap = 0.5 * cfg.length - t_k["damping_zone"]
@@ -163,7 +171,8 @@ def run_frequency(k_r: float, resolution: int, mode: str = "heave", amplitude: f
         forces.append(load.fz if heaving else load.fx)
         levels.append(solver.free_surface_z(probes) - cfg.water_level)
     t_a, f_a = np.array(ts), np.array(forces)
-    area, stiffness = 0.5 * math.pi * R * R, 2.0 * f.rho_water * f.gravity * R if heaving else 0.0
+    beam = 2.0 * math.sqrt(max(R * R - depth * depth, 0.0))  # the waterline's
+    area, stiffness = 0.5 * math.pi * R * R, f.rho_water * f.gravity * beam if heaving else 0.0
     start = START_PERIODS * STEPS_PER_PERIOD
     half = FIT_PERIODS // 2 * STEPS_PER_PERIOD
     args = (omega, amplitude, stiffness, area, f.rho_water)

@@ -50,6 +50,10 @@ class HeaveDecay:
                       self.phase)
 
 
+class NotADecay(ValueError):
+    """A heave record that does not fit a free decay (the least-squares fit does not converge)."""
+
+
 def _decay(t: np.ndarray, z_eq: float, a: float, sigma: float, omega: float, phase: float) -> np.ndarray:
     return z_eq + a * np.exp(-sigma * t) * np.cos(omega * t + phase)
 
@@ -58,7 +62,7 @@ def fit_heave_decay(t: np.ndarray, z: np.ndarray, period_guess_s: float) -> Heav
     """The free decay fitted to CG heights ``z`` at times ``t`` (from the release), started from a period guess.
 
     Raises:
-        ValueError: the fit does not converge (a record that is not a decaying oscillation).
+        NotADecay: the fit does not converge (a record that is not a decaying oscillation).
     """
     t, z = np.asarray(t, dtype=float), np.asarray(z, dtype=float)
     z_end = float(z[-1])
@@ -66,7 +70,7 @@ def fit_heave_decay(t: np.ndarray, z: np.ndarray, period_guess_s: float) -> Heav
     try:
         p, _ = scipy.optimize.curve_fit(_decay, t, z, p0=guess, maxfev=20000)
     except RuntimeError as exc:
-        raise ValueError(f"the heave record does not fit a free decay: {exc}") from None
+        raise NotADecay(f"the heave record does not fit a free decay: {exc}") from None
     z_eq, a, sigma, omega, phase = (float(v) for v in p)
     if omega < 0.0:
         omega, phase = -omega, -phase

@@ -29,7 +29,7 @@ from egress_msgs_py.frames import quat_to_matrix
 from egress_msgs_py.ramp_profile import RampProfile
 from egress_vehicle.ride_reference import RideConfig, RideReference
 
-from .float_response import FIT_SPAN_S, fit_heave_decay
+from .float_response import FIT_SPAN_S, NotADecay, fit_heave_decay
 from .report import DPI, canvas
 from .ride_response import RideRecord, transmissibility
 
@@ -157,7 +157,7 @@ def float_figure(data: RunData, path: Path) -> None:
         top.plot(data.t, 1e3 * fit(data.t), color="tab:red", ls="--", lw=0.9,
                  label=f"1-DOF decay fitted over the first {FIT_SPAN_S:g} s (period {fit.natural_period_s:.2f} s, "
                        f"ζ {fit.damping_ratio:.2f})")
-    except ValueError:
+    except NotADecay:
         pass    # not a decaying oscillation: the heave alone is drawn
     top.set_ylabel("CG height (mm)")
     top.legend(fontsize=8)

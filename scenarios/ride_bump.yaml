@@ -3,10 +3,13 @@
 # schema's default 12 ft (3.7 m) residential speed hump, 75 mm high, as a raised cosine. At 70 km/h
 # the wheels cross it in 0.19 s; the body is left pitching and heaving, decaying over the following
 # seconds (the ride paper's Figs. 7-8 show pitch and roll decaying after 7 s). The wheels roll freely
-# (no powertrain). One second of flat road first lets the start settle. No outcome evaluator: the bag
-# holds the response and `egress report` draws the heave, pitch and roll time histories.
+# (no powertrain). One second of flat road first lets the start settle. The `ride` outcome reports the
+# peak heave, roll and pitch, the CG's vertical acceleration and each tyre's load swing; the bag holds
+# the whole response and `egress report` draws the heave, pitch and roll time histories.
 /**:
   ros__parameters:
+    outcome:
+      kind: ride
     run:
       duration_s: 6.0                          # 1.0 s of flat, the bump, 4.8 s of decay
     vehicle:

@@ -4,10 +4,13 @@
 # excitation frequency at that speed rising linearly from 0.5 Hz to 20 Hz (through body roll, 1.9 Hz,
 # and the wheels' anti-phase hop, tramp, 12-13 Hz) over 200 m (10.3 s), 3 mm amplitude, faded in and
 # out over 5 m. The wheels roll freely (no powertrain): nothing but the road's slope changes the speed.
-# One second of flat road first lets the start settle. No outcome evaluator: the bag holds the
-# response (hull pose, wheel loads, suspension strokes).
+# One second of flat road first lets the start settle. The `ride`
+# outcome reports the peak heave, roll and pitch, the CG's vertical acceleration and each tyre's load
+# swing; the bag holds the whole response.
 /**:
   ros__parameters:
+    outcome:
+      kind: ride
     run:
       duration_s: 11.8                         # 1.0 s of flat, the 10.3 s sweep, the rear wheels off it
     vehicle:

@@ -342,9 +342,10 @@ EVALUATORS: dict[str, type[Outcome]] = {"none": Outcome, "drop_test": DropTest, 
 
 def make(params: Mapping[str, Any]) -> Outcome:
     """The evaluator ``outcome.kind`` names."""
-    from .handling_outcome import HandlingManoeuvre  # here: it subclasses Outcome of this module
+    from .handling_outcome import HandlingManoeuvre  # here: they subclass Outcome of this module
+    from .ride_outcome import RideResponse
 
-    evaluators = {**EVALUATORS, "handling": HandlingManoeuvre}
+    evaluators = {**EVALUATORS, "handling": HandlingManoeuvre, "ride": RideResponse}
     kind = params["outcome.kind"]
     if kind not in evaluators:
         raise ConfigError(f"outcome.kind '{kind}' has no evaluator yet; available: {', '.join(evaluators)}")

@@ -85,7 +85,7 @@ PARAMS: list[Param] = [
           "physics steps of the drop test (7.5 % of its steps at 20 Hz, bench/lockstep.py, docs/lockstep.md), so "
           "runs nobody will look at (sweeps) set 0", ALL, min=0.0, max=1000.0),
     Param("outcome.kind", "string", "none", "-", "which outcome evaluator fills summary.json's outcome",
-          "none unless the scenario asks for one", (S,), choices=("none", "drop_test", "ramp_climb", "swim", "handling")),
+          "none unless the scenario asks for one", (S,), choices=("none", "drop_test", "ramp_climb", "swim", "handling", "ride")),
     Param("outcome.settle_speed_mps", "double", 1e-3, "m/s",
           "drop test: bodies count as at rest when every hull and wheel speed is below this",
           "1 mm/s: far below any ride motion, well above round-off", (S,), min=1e-9, max=1.0),

@@ -25,7 +25,7 @@ import numpy as np
 
 from egress_flow.hydrostatics import archimedes_depth
 from egress_msgs_py import telemetry as tm
-from egress_msgs_py.frames import quat_to_matrix
+from egress_msgs_py.frames import roll_pitch_yaw
 from egress_msgs_py.ramp_profile import RampProfile
 from egress_vehicle.ride_reference import RideConfig, RideReference
 
@@ -69,16 +69,10 @@ def draw_ride_figures(data: RunData, out: Path) -> dict[str, str]:
     return {name: CAPTIONS[name] for name in drawn}
 
 
-def _angles(data: RunData) -> tuple[np.ndarray, np.ndarray]:
-    """Pitch (nose down) and roll of the hull, deg."""
-    rot = np.array([quat_to_matrix(q) for q in data.hull_quaternion])
-    return np.degrees(np.arcsin(-rot[:, 2, 0])), np.degrees(np.arctan2(rot[:, 2, 1], rot[:, 2, 2]))
-
-
 def histories_figure(data: RunData, path: Path) -> None:
     """Heave, pitch, roll, the road under the front wheels and the wheel loads against time."""
     p = data.params
-    pitch, roll = _angles(data)
+    roll, pitch, _ = np.degrees(roll_pitch_yaw(data.hull_quaternion)).T
     x = np.asarray(p["vehicle.wheel_x_m"])
     y = np.asarray(p["vehicle.wheel_y_m"])
     front = np.flatnonzero(x == x.max())

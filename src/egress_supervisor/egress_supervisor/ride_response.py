@@ -27,7 +27,7 @@ import numpy as np
 import scipy.integrate
 import scipy.optimize
 
-from egress_msgs_py.frames import quat_to_matrix
+from egress_msgs_py.frames import quat_to_matrix, roll_pitch_yaw
 from egress_msgs_py.ramp_profile import RampProfile
 
 from .run_data import body_states, run_params
@@ -69,8 +69,8 @@ class RideRecord:
         rot = np.array([quat_to_matrix(s.hull_quaternion) for s in states])
         omega = np.einsum("nji,nj->ni", rot, np.array([s.hull_angular_velocity for s in states]))
         wheels = np.array([s.wheel_position for s in states])
-        q = np.column_stack([[s.hull_position[2] for s in states], np.arcsin(-rot[:, 2, 0]),
-                             np.arctan2(rot[:, 2, 1], rot[:, 2, 2]), wheels[:, :, 2]])
+        roll, pitch, _ = roll_pitch_yaw(np.array([s.hull_quaternion for s in states])).T
+        q = np.column_stack([[s.hull_position[2] for s in states], pitch, roll, wheels[:, :, 2]])
         qdot = np.column_stack([[s.hull_velocity[2] for s in states], omega[:, 1], omega[:, 0],
                                 np.array([s.wheel_velocity[:, 2] for s in states])])
         ground = RampProfile.from_params(params)

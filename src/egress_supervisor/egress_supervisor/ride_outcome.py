@@ -16,7 +16,6 @@ It decides nothing: a road test runs for its ``run.duration_s``.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -38,12 +37,6 @@ class RideResponse(Outcome):
         self.attitude: list[np.ndarray] = []
         self.vertical_speed: list[float] = []
         self.loads: list[np.ndarray] = []
-        self.off_ground: np.ndarray | None = None
-        self._last_t: float | None = None
-
-    @classmethod
-    def from_params(cls, params: Mapping[str, Any]) -> RideResponse:
-        return cls()
 
     def update(self, t_s: float, states: BodyStates, tel: Channels, done: Channels) -> bool:
         rpy = roll_pitch_yaw(states.hull_quaternion)
@@ -54,13 +47,7 @@ class RideResponse(Outcome):
         self.heave.append(float(states.hull_position[2]) - z0)
         self.attitude.append(rpy[:2] - att0)
         self.vertical_speed.append(float(states.hull_velocity[2]))
-        loads = np.asarray(tel.values[tm.NORMAL_FORCE], dtype=float)
-        self.loads.append(loads)
-        if self.off_ground is None:
-            self.off_ground = np.zeros(loads.shape)
-        if self._last_t is not None:
-            self.off_ground += (loads <= 0.0) * (t_s - self._last_t)
-        self._last_t = t_s
+        self.loads.append(np.asarray(tel.values[tm.NORMAL_FORCE], dtype=float))
         return False
 
     def result(self) -> dict[str, Any]:
@@ -72,6 +59,7 @@ class RideResponse(Outcome):
         loads = np.asarray(self.loads)
         mean = loads.mean(axis=0)
         dlc = np.divide(loads.std(axis=0), mean, out=np.full(mean.shape, np.nan), where=mean > 0)
+        off_ground = np.sum((loads[1:] <= 0.0) * np.diff(t)[:, None], axis=0)  # a step's span counts at its end
         return {
             "peak_heave_up_m": float(heave.max()),
             "peak_heave_down_m": float(heave.min()),
@@ -82,6 +70,6 @@ class RideResponse(Outcome):
             "min_tyre_load_N": loads.min(axis=0).tolist(),
             "max_tyre_load_N": loads.max(axis=0).tolist(),
             "dynamic_load_coefficient": dlc.tolist(),
-            "tyre_off_ground_s": self.off_ground.tolist(),
+            "tyre_off_ground_s": off_ground.tolist(),
             "time_s": float(t[-1]),
         }

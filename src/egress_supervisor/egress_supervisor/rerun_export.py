@@ -67,21 +67,19 @@ def hull_box(params: dict[str, Any]) -> tuple[tuple[float, float, float], tuple[
     return tuple((0.5 * (lo + hi)).tolist()), tuple((0.5 * (hi - lo)).tolist())
 
 
-def substrate_strips(params: dict[str, Any], x_lo: float, x_hi: float) -> list[np.ndarray]:
-    """The substrate under each wheel track between world x_lo and x_hi: one (k, 3) strip per distinct wheel
-    y, the ramp profile with that track's road (:meth:`~egress_msgs_py.ramp_profile.RampProfile.surface_z`)."""
-    ramp = RampProfile.from_params(params)
+def substrate_strips(params: dict[str, Any], ramp: RampProfile, x_lo: float, x_hi: float) -> list[np.ndarray]:
+    """The substrate ``ramp`` (the run's, with its road) under each wheel track between world x_lo and x_hi:
+    one (k, 3) strip per distinct wheel y (:meth:`~egress_msgs_py.ramp_profile.RampProfile.surface_z`)."""
     xs = np.linspace(x_lo, x_hi, max(2, int(np.ceil((x_hi - x_lo) / SUBSTRATE_SPACING_M)) + 1))
     tracks = sorted(set(float(y) for y in params["vehicle.wheel_y_m"])) or [0.0]
     return [np.column_stack([xs, np.full_like(xs, y), ramp.surface_z(xs, y)]) for y in tracks]
 
 
-def course_geometry(params: dict[str, Any]) -> tuple[np.ndarray | None, np.ndarray | None]:
-    """(the driver's path, the cones) of a handling run as (k, 3) world points on the ground, or None each
-    (a step steer has no path; only the double lane change has cones)."""
+def course_geometry(params: dict[str, Any], ramp: RampProfile) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """(the driver's path, the cones) of a handling run as (k, 3) world points on the run's substrate
+    ``ramp``, or None each (a step steer has no path; only the double lane change has cones)."""
     if not params.get("handling.enabled"):
         return None, None
-    ramp = RampProfile.from_params(params)
     path = handling_course.path_of(params)
     cones = (handling_course.DoubleLaneChange.from_params(params).cones()
              if params["handling.driver"] == "course" else None)
@@ -127,10 +125,10 @@ def export(bag_dir: str | Path, out: str | Path | None = None) -> Path:
                          columns=rr.Points3D.columns(positions=wheels).partition([n] * len(states)))
         rec.log("world/wheels", rr.Points3D.from_fields(radii=[radius]), static=True)
     if params:
-        foot = RampProfile.from_params(params).foot_x
-        strips = substrate_strips(params, min(pos[:, 0].min(), foot) - 5.0, max(pos[:, 0].max(), foot) + 10.0)
-        rec.log("world/substrate", rr.LineStrips3D(strips), static=True)
-        path, cones = course_geometry(params)
+        ramp = RampProfile.from_params(params)
+        x_lo, x_hi = min(pos[:, 0].min(), ramp.foot_x) - 5.0, max(pos[:, 0].max(), ramp.foot_x) + 10.0
+        rec.log("world/substrate", rr.LineStrips3D(substrate_strips(params, ramp, x_lo, x_hi)), static=True)
+        path, cones = course_geometry(params, ramp)
         if path is not None:
             rec.log("world/course/path", rr.LineStrips3D([path], colors=[(40, 110, 200)]), static=True)
         if cones is not None:

@@ -105,6 +105,13 @@ def _advance_bands(half_h: float, r_tip: float) -> tuple[np.ndarray, np.ndarray]
     return 0.5 * (edges[1:] + edges[:-1]), disc_area_fractions(edges * (r_tip / half_h), r_tip)
 
 
+@functools.lru_cache(maxsize=16)
+def _induction_factor(ahead: float, half_h: float, r_tip: float) -> float:
+    """The disc's own induction over its sampling bands, in units of u_d (it depends on geometry only)."""
+    s, area = _advance_bands(half_h, r_tip)
+    return axial_induction_factor(ahead, s, area, r_tip)
+
+
 @dataclass
 class DiscResult:
     """What the flow tells the caller about one disc after a coupling step."""
@@ -199,7 +206,7 @@ def disc_sources(grid: Grid, face_xz: Sequence[tuple[np.ndarray, np.ndarray]], a
         applied = d.thrust_per_span * wet
         v_eff = va
         if effective_wake:
-            factor = axial_induction_factor(advance_ahead * D, s, area, d.r_tip)
+            factor = _induction_factor(advance_ahead * D, half_h, d.r_tip)
             v_eff = effective_advance_speed(va, applied, rho_water, d.r_tip, factor)
         results.append(DiscResult(d.name, inflow, va, v_eff, wet, applied))
     return fu, fw, results

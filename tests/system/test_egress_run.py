@@ -61,7 +61,8 @@ def test_progress_goes_to_stderr_in_periodic_lines_and_stdout_holds_only_the_sum
         # polls, so fewer), simulated time growing.
         assert 2 <= len(lines) <= summary["wall_time_s"] / 0.2 + 1
         sim = [float(m[1]) for m in lines]
-        assert sim == sorted(sim) and sim[-1] <= summary["sim_time_s"] and "\r" not in err
+        # the lines print the time to 0.01 s and rounding is monotone: none exceeds the end's printed value
+        assert sim == sorted(sim) and sim[-1] <= float(f"{summary['sim_time_s']:.2f}") and "\r" not in err
         last = [line for line in err.splitlines() if line.startswith("egress run: ")][-1]
         assert re.fullmatch(rf"egress run: {summary['sim_time_s']:.2f} / 8\.00 s simulated \(\d+ %\), "
                             r"real-time factor \d+\.\d\d", last)

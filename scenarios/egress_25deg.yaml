@@ -32,11 +32,12 @@
         x0_m: -25.0                  # 25 m of open water before the ramp foot (13 m behind the vehicle's CG)
         length: 45.0                 # to x = +20 m: the bow face (3.8 m ahead of the CG) stays inside when
                                      # the rear axle reaches the inflection point (CG at 12.05 m, bow 15.85 m)
-        height: 10.0                 # 5 m of water and 5 m of air: the deck's bow corner reaches about 4 m
-                                     # on the slope and the deck 3.6 m on the top
+        height: 13.0                 # 5 m of water and 8 m of air: pitched 26-29 deg on the slope, the deck's
+                                     # bow corner reaches 5.2 m, and a hull within two cells of a lower lid
+                                     # walls off the air aft of it (the flow refuses that, docs/flow.md)
       grid:
         cells_x: 180                 # 0.25 m cells, as the default grid
-        cells_z: 40
+        cells_z: 52
     substrate:
       angle_deg: 25.0                # egress paper baseline
       foot_x_m: 0.0

@@ -20,10 +20,10 @@
       domain:
         x0_m: -25.0
         length: 45.0
-        height: 10.0
+        height: 13.0
       grid:
         cells_x: 180                 # 0.25 m cells
-        cells_z: 40
+        cells_z: 52
     substrate:
       angle_deg: 25.0
       foot_x_m: 0.0

@@ -21,10 +21,10 @@
       domain:
         x0_m: -25.0
         length: 45.0                 # to x = +20 m, as the baseline (the 35 deg top begins at 6.43 m)
-        height: 10.0                 # the deck's bow corner reaches about 4 m on the slope
+        height: 13.0                 # 8 m of air, as the baseline
       grid:
         cells_x: 180                 # 0.25 m cells
-        cells_z: 40
+        cells_z: 52
     substrate:
       angle_deg: 35.0                # egress paper section 5.1
       foot_x_m: 0.0

@@ -80,13 +80,26 @@ class FlowBlowUp(ModelError):
 
 
 class BodyOutsideDomain(ModelError):
-    """A moving body reaches past the x-ends of the flow domain, where its surface load has no flow to
-    sample: names the body, the point and the domain's end."""
+    """A moving body reaches where the flow cannot carry it: past the domain's x-ends, where its surface
+    load has no flow to sample, or within the load's sampling offset of the domain's top, the air's
+    stand-in, where its samples leave the flow and the body walls the air above it off from the rest
+    of the domain (a sealed region whose pressure then drifts without bound as the body moves). Names
+    the body, the point and the limit."""
 
-    def __init__(self, body: str, x: float, x_min: float, x_max: float):
-        self.body, self.x = body, x
-        super().__init__(f"body {body!r} reaches x = {x:.3f} m, outside the flow domain's x range "
-                         f"[{x_min:.3f}, {x_max:.3f}] m (domain coordinates): lengthen the domain or end the run sooner")
+    def __init__(self, body: str, message: str):
+        self.body = body
+        super().__init__(f"body {body!r} {message} (domain coordinates)")
+
+    @classmethod
+    def past_end(cls, body: str, x: float, x_min: float, x_max: float) -> BodyOutsideDomain:
+        return cls(body, f"reaches x = {x:.3f} m, outside the flow domain's x range [{x_min:.3f}, {x_max:.3f}] m: "
+                         "lengthen the domain or end the run sooner")
+
+    @classmethod
+    def at_top(cls, body: str, z: float, clearance: float, height: float) -> BodyOutsideDomain:
+        return cls(body, f"reaches z = {z:.3f} m, within its load's sampling offset ({clearance:.3f} m) of the flow "
+                         f"domain's top at {height:.3f} m, which would seal the air above it off: raise "
+                         "flow.domain.height or end the run sooner")
 
 
 @dataclass
@@ -305,17 +318,22 @@ class FlowSolver:
             FlowBlowUp: NaN/inf in a field, a pressure solve that does not converge, or a velocity
                 needing more than ``max_substeps`` sub-steps (a CFL breach); it names the step, the
                 cell (x, z) and the field.
-            BodyOutsideDomain: a body reaches past the domain's x range at the start of the advance.
+            BodyOutsideDomain: at the start of the advance a body reaches past the domain's x range, or
+                within the load's sampling offset of its top.
         """
         if not (isinstance(dt_couple, (int, float)) and math.isfinite(dt_couple) and dt_couple > 0):
             raise ValueError(f"coupling step dt = {dt_couple!r} s is not allowed: expected a finite number > 0")
         names = [b.name for b in bodies]
         if len(set(names)) != len(names):
             raise ValueError(f"body names {names!r} are not allowed: expected unique names")
+        clearance = self.config.sample_offset_cells * max(self.grid.spacing)
         for b in bodies:
-            xs = b.world_polygon()[:, 0]
+            xs, zs = b.world_polygon().T
             if xs.min() < 0.0 or xs.max() > self.config.length:
-                raise BodyOutsideDomain(b.name, float(xs.min() if xs.min() < 0.0 else xs.max()), 0.0, self.config.length)
+                raise BodyOutsideDomain.past_end(b.name, float(xs.min() if xs.min() < 0.0 else xs.max()), 0.0,
+                                                 self.config.length)
+            if zs.max() > self.config.height - clearance:
+                raise BodyOutsideDomain.at_top(b.name, float(zs.max()), clearance, self.config.height)
         g = self.grid
         t0 = self.time
         remaining = float(dt_couple)

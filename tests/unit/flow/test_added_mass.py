@@ -64,9 +64,9 @@ def test_added_mass_follows_the_wetted_surface_and_the_wall():
     """Half immersed, the impulsive heave added mass is half the deep value (the free surface is a
     zero-pressure plane, whose image of a heaving circle is a full circle: Newman 1977, sec. 4.13);
     clear of the water it is nil; closing on the bottom wall it grows."""
-    deep = _circle_operator(2.0, height=5.6)[1, 1]
-    half = _circle_operator(4.9, height=5.6)[1, 1]
-    out = _circle_operator(4.9 + 2 * R, height=5.6)[1, 1]
+    deep = _circle_operator(2.0, height=6.0)[1, 1]
+    half = _circle_operator(4.9, height=6.0)[1, 1]
+    out = _circle_operator(4.9 + 2 * R, height=6.0)[1, 1]  # its top 0.35 m below the lid
     assert half / deep == pytest.approx(0.5, abs=0.05)  # measured 0.51
     assert abs(out) < 0.01 * deep
     gaps = [0.5, 0.2, 0.1, 0.05]  # m between the circle and the bottom wall (0.05 m: one cell)

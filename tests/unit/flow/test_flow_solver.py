@@ -7,7 +7,7 @@ import pytest
 
 from egress_flow.actuator_disc import DiscInput, disc_sources
 from egress_flow.flow_config import FlowConfig, RampSpec
-from egress_flow.flow_solver import FlowBlowUp, FlowSolver, stable_time_step
+from egress_flow.flow_solver import BodyOutsideDomain, FlowBlowUp, FlowSolver, stable_time_step
 from egress_flow.fluids import Fluids
 from egress_flow.grid import Grid
 from egress_flow.immersed import ImmersedBody
@@ -165,6 +165,20 @@ def test_floating_body_in_still_water_feels_its_buoyancy():
     # half of the 0.6 x 0.4 box is below the level
     assert r.loads["box"].fz == pytest.approx(f.rho_water * f.gravity * 0.6 * 0.2, rel=0.02)
     assert abs(r.loads["box"].fx) < 0.01 * r.loads["box"].fz
+
+
+@pytest.mark.parametrize(("pose", "match"), [
+    ((2.75, 0.8, 0.0), r"reaches x = 3\.050 m, outside the flow domain's x range \[0\.000, 3\.000\] m"),
+    ((1.5, 1.205, 0.0), r"reaches z = 1\.405 m, within its load's sampling offset \(0\.100 m\) of the flow "
+                        r"domain's top at 1\.500 m"),
+])
+def test_a_body_past_the_domain_ends_or_at_its_top_is_refused(pose, match):
+    cfg = FlowConfig(length=3.0, height=1.5, cells_x=60, cells_z=30, water_level=0.8, front="wall")
+    box = np.array([(-0.3, -0.2), (0.3, -0.2), (0.3, 0.2), (-0.3, 0.2)])
+    s = FlowSolver(cfg, [ImmersedBody("box", box, (1.5, 0.8, 0.0))])
+    s.advance(0.01, [ImmersedBody("box", box, (1.5, 1.195, 0.0))])  # 0.105 m below the top: allowed
+    with pytest.raises(BodyOutsideDomain, match=match):
+        s.advance(0.01, [ImmersedBody("box", box, pose)])
 
 
 def test_blow_up_names_step_place_and_field():

@@ -91,9 +91,10 @@ def test_floating_box_settles_to_archimedes(tmp_path):
 @pytest.mark.parametrize("density", [500.0, 200.0])
 def test_light_box_released_one_cell_above_the_bottom_rises_and_settles(tmp_path, density):
     """Released from rest one cell above the tank's bottom wall, fully submerged, the box (m = 80 or 32 kg/m)
-    starts with a heave added mass 2.6 times its afloat value (measured 226 against 87 kg/m: the squeezed
-    gap), which the operator measured every step follows as it rises, breaks the surface (falling to 61 kg/m
-    near its highest) and settles: bounded, at the Archimedes draft (measured 0.6 % and 1.0 % off)."""
+    starts with a heave added mass 2.7 or 3.1 times its afloat value (measured 226 against 85 and 72 kg/m: the
+    squeezed gap), which the operator measured every step follows as it rises, breaks the surface (falling to
+    47 and 26 kg/m at its highest, 0.33 and 0.51 m out) and settles: bounded, at the Archimedes draft
+    (measured 0.5 % off)."""
     res = floating_box.run_case(8, tmp_path, duration=6.0, box_density=density, release_gap_cells=1.0)
     assert not res["errors"]["diverged"]
     assert res["errors"]["draft_rel_error"] < 0.02

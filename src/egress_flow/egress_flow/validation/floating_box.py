@@ -1,7 +1,7 @@
 """Validation case ``floating_box``: a 2-D box of density 500 kg/m^3 settles to its Archimedes draft.
 
 A square box of side B = 0.4 m (density 500 kg/m^3, Archimedes draft d = B rho_b / rho_w
-= 0.2 m) floats in a closed tank 12B long with water 2B deep, whose outer 4B at either end
+= 0.2 m) floats in a closed tank 12B long and 4B high with water 2B deep, whose outer 4B at either end
 are wave-absorbing damping zones (rate 10 1/s at the walls): the waves the box radiates
 (wavelength about 2.3 m at its heave period of 1.2 s) are absorbed instead of returning,
 as in open water, so the heave decays by radiation damping.  It is released from rest with
@@ -50,7 +50,7 @@ TANK_LENGTH = 12.0 * B
 BEACH = 4.0 * B
 BEACH_RATE = 10.0
 DEPTH = 2.0 * B
-TANK_HEIGHT = 3.0 * B
+TANK_HEIGHT = 4.0 * B  # 2B of air: released from the bottom, the boxes jump 0.33 m (500) and 0.51 m (200 kg/m^3) out
 
 CASE = Case(
     name="floating_box",
@@ -78,7 +78,7 @@ def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float
     bottom wall instead (fully submerged, where the squeezed gap multiplies its heave added mass), to rise
     through the water and the free surface before it settles.
     """
-    cfg = FlowConfig(length=TANK_LENGTH, height=TANK_HEIGHT, cells_x=12 * resolution, cells_z=3 * resolution,
+    cfg = FlowConfig(length=TANK_LENGTH, height=TANK_HEIGHT, cells_x=12 * resolution, cells_z=4 * resolution,
                      water_level=DEPTH, front="wall",
                      damping_zones=(BEACH, BEACH), damping_rate=BEACH_RATE)
     f = cfg.fluids

@@ -2,8 +2,7 @@
 # where `climbed` flips, by bisection to 0.5 deg between 10 and 40 deg (2 + 6 runs a scale, 24 in all,
 # a few minutes on two cores). `egress report` on the sweep directory draws the map.
 #
-# The wet variant (the egress out of the water, 3-5 min of wall time a run on two cores): scenario
-# ../scenarios/egress_25deg.yaml with `set: {run.duration_s: 30.0}` and low 15.0, high 35.0 (docs/studies.md).
+# The wet variant (the egress out of the water) is sweeps/critical_angle_wet.yaml.
 scenario: ../scenarios/dry_ramp_25deg.yaml
 set:
   run.duration_s: 10.0          # every climb or stall is decided well before (the slowest climbs in about 7 s)

@@ -252,7 +252,7 @@ def test_validate_refuses_an_unknown_case(tmp_path):
     assert res.returncode == 2 and "wave_tank" in res.stderr and "dam_break" in res.stderr
 
 
-def test_validate_refuses_an_option_of_another_case_a_bad_aspect_a_bad_wake_and_a_bad_mode(tmp_path):
+def test_validate_refuses_an_option_of_another_case_a_bad_aspect_wake_mode_or_body(tmp_path):
     res = subprocess.run([*EGRESS, "validate", "hydrostatic", "--aspect", "2", "--out", str(tmp_path)],
                          capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and "aspect" in res.stderr and "dam_break" in res.stderr
@@ -267,3 +267,7 @@ def test_validate_refuses_an_option_of_another_case_a_bad_aspect_a_bad_wake_and_
     res = subprocess.run([*EGRESS, "validate", "radiation", "--mode", "roll", "--single", "--out", str(tmp_path)],
                          capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and "mode 'roll' is not allowed: expected one of heave, sway" in res.stderr
+    res = subprocess.run([*EGRESS, "validate", "radiation", "--body", "sphere", "--single", "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and "body 'sphere' is not allowed: expected one of cylinder, box" in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1

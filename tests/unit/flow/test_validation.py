@@ -215,10 +215,10 @@ def test_radiation_heave_of_the_cylinder(tmp_path):
     assert abs(e["added_mass_rel_error"]) < 0.3 and abs(e["damping_rel_error"]) < 0.3
     assert abs(e["wave_amplitude_rel_errors"][0]) < 0.3
     assert e["window_change"] < 0.05
-    assert res["ursell_added_mass"][0] == pytest.approx(0.605, abs=1e-3)
+    assert res["reference_added_mass"][0] == pytest.approx(0.605, abs=1e-3)
     assert res["faltinsen_added_mass"][0] == pytest.approx(0.587, abs=1e-3)
-    assert (tmp_path / "coefficients.csv").read_text().splitlines()[0].startswith("KR,added_mass,damping,")
-    for name in ("force_KR1.csv", "radiation.png", "result.json"):
+    assert (tmp_path / "coefficients.csv").read_text().splitlines()[0].startswith("KL,added_mass,damping,")
+    for name in ("force_KL1.csv", "radiation.png", "result.json"):
         assert (tmp_path / name).exists()
 
 
@@ -229,10 +229,71 @@ def test_radiation_sway_of_the_cylinder(tmp_path):
     res = radiation.run_case(8, tmp_path, mode="sway", frequencies=(1.0,))
     e = res["errors"]
     assert e["damping_rel_error"] < 0.15 and abs(e["wave_amplitude_rel_errors"][0]) < 0.3
-    assert 0.0 < res["added_mass"][0] < res["ursell_added_mass"][0]
+    assert 0.0 < res["added_mass"][0] < res["reference_added_mass"][0]
     assert "faltinsen_added_mass" not in res
     with pytest.raises(ValueError, match="mode 'roll' is not allowed"):
         run("radiation", 8, tmp_path, mode="roll")
+
+
+def test_radiation_heave_of_the_box(tmp_path):
+    """The case's coarse run for the box of floating_box in heave (8 cells per B, K L = 0.3-2, L = B / 2, about 30 s):
+    its added mass within 30 % of Frank's close-fit at every frequency (measured +4 to +25 %, the worst in the
+    longest wave: the case fails its 15 %), the radiated waves within 25 % up to K L = 1.5 (measured -21 to
+    -0.3 %) and the energy they carry within 20 % of Frank's B33 at K L 0.6 and 1 (measured -15 %, -0.4 %);
+    the damping from the force, though, exceeds Frank's by 0.1-0.35 at every frequency (measured 0.16-0.25:
+    the immersed boundary's own damping, docs/flow.md), and the fit's halves agree within 5 % (measured 2.7 %)."""
+    res = radiation.run_case(8, tmp_path, body="box")
+    e = res["errors"]
+    frank_a, frank_b = np.array(res["reference_added_mass"]), np.array(res["reference_damping"])
+    assert frank_a == pytest.approx([0.8439, 0.8164, 0.9161, 1.0120, 1.0662], abs=1e-3)
+    assert frank_b == pytest.approx([0.6859, 0.2978, 0.0997, 0.0266, 0.0075], abs=1e-3)
+    assert np.all(np.abs(e["added_mass_rel_errors"]) < 0.3) and not res["passed"]
+    assert np.all(np.abs(e["wave_amplitude_rel_errors"][:4]) < 0.25)
+    assert np.array(e["damping_from_waves"])[1:3] == pytest.approx(frank_b[1:3], rel=0.2)
+    excess = np.array(res["damping"]) - frank_b
+    assert np.all((0.1 < excess) & (excess < 0.35))
+    assert e["window_change"] < 0.05
+    assert res["body"] == "box" and "faltinsen_added_mass" not in res
+    assert res["settings"]["irregular_KL"] == pytest.approx([1.713, 4.713], abs=1e-3)
+    assert (tmp_path / "coefficients.csv").read_text().splitlines()[0].startswith("KL,added_mass,damping,")
+    for name in ("force_KL1.csv", "force_KL0.3.csv", "radiation.png", "result.json"):
+        assert (tmp_path / name).exists()
+
+
+def test_radiation_sway_of_the_box(tmp_path):
+    """The coarse run for the box in sway (about 50 s): the damping within 20 % of Frank's from K L = 0.6 to 2
+    (measured -4 to -14 %; +50 % at 0.3) and the waves within 30 % up to K L = 1 (measured +3, -16, -27 %),
+    while the added mass falls far short in the middle of the range (measured 0.22 and -0.01 against 0.61 and
+    0.14 at K L 0.6 and 1; within 10 % at 2, measured -2 %), as the cylinder's does (docs/flow.md)."""
+    res = radiation.run_case(8, tmp_path, mode="sway", body="box")
+    e = res["errors"]
+    frank_a, frank_b = np.array(res["reference_added_mass"]), np.array(res["reference_damping"])
+    assert frank_a == pytest.approx([1.5893, 0.6076, 0.1445, 0.0572, 0.0650], abs=1e-3)
+    assert frank_b == pytest.approx([0.9182, 1.2824, 0.8596, 0.5408, 0.3687], abs=1e-3)
+    assert np.all(np.abs(e["damping_rel_errors"][1:]) < 0.2)
+    assert np.all(np.abs(e["wave_amplitude_rel_errors"][:3]) < 0.3)
+    a = np.array(res["added_mass"])
+    assert np.all(a[1:3] < 0.5 * frank_a[1:3]) and a[4] == pytest.approx(frank_a[4], rel=0.1)
+    assert res["settings"]["irregular_KL"] == pytest.approx([3.153, 6.283], abs=1e-3)
+
+
+def test_radiation_tanks_and_wave_energy_of_both_bodies(tmp_path):
+    """The box's tank is the cylinder's scaled by B / D (the same K L, the same tank in widths), the wave energy's
+    damping is the reference's own energy balance for either body, and a body other than the two is bad input
+    before any flow runs."""
+    g = 9.81
+    for k in radiation.FREQUENCIES:
+        box, cyl = radiation.tank(k, g, body="box"), radiation.tank(k, g)
+        for key in ("length", "height", "water_depth", "damping_zone", "wavelength"):
+            assert box[key] / radiation.BODIES["box"].width == pytest.approx(cyl[key] / radiation.D, rel=1e-12)
+        for body in radiation.BODIES.values():
+            ref = body.reference(k, "heave")
+            assert radiation.waves_damping(k, ref["wave_amplitude_ratio"], body.name) == pytest.approx(
+                ref["damping_from_waves"], rel=1e-9)
+    with pytest.raises(ValueError, match="body 'sphere' is not allowed: expected one of cylinder, box"):
+        run("radiation", 8, tmp_path, body="sphere")
+    with pytest.raises(ValueError, match="option 'body' is not allowed for hydrostatic: only radiation takes it"):
+        run("hydrostatic", 8, tmp_path, body="box")
 
 
 def test_radiation_without_a_free_surface():

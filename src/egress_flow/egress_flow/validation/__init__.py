@@ -20,14 +20,15 @@ Cases (``resolution`` meaning in brackets):
   total wake (option ``wake``) [cells per diameter];
 * ``heave_decay`` -- a half-immersed circular cylinder released from a heave offset (Ito 1977) against the
   linear 1-DOF model with the potential-flow added mass and damping of a semicircle [cells per diameter];
-* ``radiation`` -- the same cylinder heaved or swayed (option ``mode``) at K R = omega^2 R / g from 0.3 to 2:
-  added mass and damping from the force, and the radiated waves, against Ursell's multipole solution
-  [cells per diameter].
+* ``radiation`` -- the same cylinder, or the box of ``floating_box`` (option ``body``), heaved or swayed (option
+  ``mode``) at K L = omega^2 L / g from 0.3 to 2 (L the half-beam): added mass and damping from the force, and
+  the radiated waves, against Ursell's multipole solution (cylinder) or Frank's close-fit source method (box)
+  [cells per diameter or box side].
 
 Each case declares its geometry, its reference and its error figures (:class:`~.common.Case`) and
 writes its outputs through :func:`~.common.report`. Command line (:mod:`.command`):
 ``egress validate CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T]
-[--wake effective|total] [--mode heave|sway] --out DIR``,
+[--wake effective|total] [--mode heave|sway] [--body cylinder|box] --out DIR``,
 or the same arguments to ``python -m egress_flow.validation``.
 """
 
@@ -49,7 +50,7 @@ DEFAULT_RESOLUTION = {"hydrostatic": 20, "dam_break": 16, "floating_box": 10, "b
                       "heave_decay": 8, "radiation": 8}
 """Resolution of each case when none is given (the coarsest of the runs of docs/flow.md)."""
 
-OPTIONS = {"dam_break": ("aspect", "t_end"), "open_water": ("wake",), "radiation": ("mode",)}
+OPTIONS = {"dam_break": ("aspect", "t_end"), "open_water": ("wake",), "radiation": ("mode", "body")}
 """The options each case takes besides the resolution (keyword arguments of its ``run_case``)."""
 
 MAX_LEVELS = 4

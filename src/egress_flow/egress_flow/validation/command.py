@@ -1,12 +1,12 @@
 """The validation command line, one for both entries: ``egress validate`` and ``python -m egress_flow.validation``.
 
 ``CASE [--resolution N] [--single | --levels K] [--aspect 1|2] [--t-end T] [--wake effective|total]
-[--mode heave|sway] --out DIR``:
+[--mode heave|sway] [--body cylinder|box] --out DIR``:
 runs the case at N and 2N cells (``--levels K``: N to 2^(K-1) N) and reports the observed order (``--single``: at N only); N
 defaults to the case's :data:`~egress_flow.validation.DEFAULT_RESOLUTION`. ``--aspect`` and ``--t-end`` are
 options of ``dam_break`` (:data:`~egress_flow.validation.OPTIONS`): the column's height over width n^2 and
 the end of the run in its dimensionless time T = n t sqrt(g/a); ``--wake`` is ``open_water``'s: the advance
-speed the disc is loaded at (``flow.disc.wake``); ``--mode`` is ``radiation``'s, the cylinder's motion.
+speed the disc is loaded at (``flow.disc.wake``); ``--mode`` and ``--body`` are ``radiation``'s, the motion and the section.
 Prints the report as JSON. Exit codes as ``egress run``'s: 0 passed, 1 a run missed its requirements,
 2 bad input (one line on stderr).
 """
@@ -36,7 +36,9 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--wake", default=None, metavar="effective|total",
                     help="open_water: load the disc at the sampled inflow less its own induction (effective, "
                          "the default) or at the sampled inflow (total)")
-    ap.add_argument("--mode", default=None, help="radiation: the cylinder's motion, heave or sway (default heave)")
+    ap.add_argument("--mode", default=None, help="radiation: the section's motion, heave or sway (default heave)")
+    ap.add_argument("--body", default=None, metavar="cylinder|box",
+                    help="radiation: the section, the cylinder of heave_decay or the box of floating_box (default cylinder)")
     ap.add_argument("--out", type=Path, required=True, help="directory for CSV, PNG and result.json")
 
 
@@ -44,7 +46,7 @@ def command(args: argparse.Namespace, prog: str) -> int:
     """Run the command for parsed arguments; ``prog`` names it in the error line. Returns the exit code."""
     resolution = DEFAULT_RESOLUTION.get(args.case, 0) if args.resolution is None else args.resolution
     options = {k: v for k, v in (("aspect", args.aspect), ("t_end", args.t_end), ("wake", args.wake),
-                                  ("mode", args.mode)) if v is not None}
+                                  ("mode", args.mode), ("body", args.body)) if v is not None}
     try:
         if args.single:
             result = run(args.case, resolution, args.out, **options)

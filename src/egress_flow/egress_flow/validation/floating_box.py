@@ -51,6 +51,8 @@ BEACH = 4.0 * B
 BEACH_RATE = 10.0
 DEPTH = 2.0 * B
 TANK_HEIGHT = 3.0 * B
+SECTION = 0.5 * B * np.array([(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)])
+"""The box's section about its centre, counter-clockwise (m)."""
 
 CASE = Case(
     name="floating_box",
@@ -64,9 +66,7 @@ CASE = Case(
 
 def box(z: float, w: float) -> ImmersedBody:
     """The box with its reference point at its centre, at height z moving at heave speed w."""
-    h = 0.5 * B
-    poly = np.array([(-h, -h), (h, -h), (h, h), (-h, h)])
-    return ImmersedBody("box", poly, (0.5 * TANK_LENGTH, z, 0.0), (0.0, w, 0.0))
+    return ImmersedBody("box", SECTION, (0.5 * TANK_LENGTH, z, 0.0), (0.0, w, 0.0))
 
 
 def run_case(resolution: int, out: Path, duration: float = 8.0, dt_couple: float = 0.005, explicit: bool = False,

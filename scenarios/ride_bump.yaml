@@ -3,7 +3,7 @@
 # schema's default 12 ft (3.7 m) residential speed hump, 75 mm high, as a raised cosine. At 70 km/h
 # the wheels cross it in 0.19 s; the body is left pitching and heaving, decaying over the following
 # seconds (the ride paper's Figs. 7-8 show pitch and roll decaying after 7 s). The wheels roll freely
-# (no powertrain). One second of flat road first lets the start settle. The `ride` outcome reports the
+# (no powertrain). It starts at rest in its static equilibrium on one second of flat road. The `ride` outcome reports the
 # peak heave, roll and pitch, the CG's vertical acceleration and each tyre's load swing; the bag holds
 # the whole response and `egress report` draws the heave, pitch and roll time histories.
 /**:
@@ -24,11 +24,10 @@
       wheel_y_m: [0.6, -0.6, 0.6, -0.6]        # ride paper Table 1: track 1.2 m
       wheel_z_m: [-0.35, -0.35, -0.35, -0.35]
     init:
-      # At the static equilibrium's height and pitch, as in ride_bounce_sweep.yaml.
-      hull_position_m: [0.0, 0.0, 0.59187]
-      hull_pitch_deg: 0.5115                   # the static pitch, nose down (CG 0.1 m ahead of mid-wheelbase)
+      # At rest in the static equilibrium (solved before the run), as in ride_bounce_sweep.yaml.
+      static: true
+      hull_position_m: [0.0, 0.0, 0.59187]     # x and y kept; z solved
       speed_mps: 19.444444                     # 70 km/h
-      suspension_travel_m: 0.049
     substrate:
       angle_deg: 0.0                           # flat ground under the road
       road:

@@ -4,7 +4,7 @@
 # excitation frequency at that speed rising linearly from 0.5 Hz to 20 Hz (through body roll, 1.9 Hz,
 # and the wheels' anti-phase hop, tramp, 12-13 Hz) over 200 m (10.3 s), 3 mm amplitude, faded in and
 # out over 5 m. The wheels roll freely (no powertrain): nothing but the road's slope changes the speed.
-# One second of flat road first lets the start settle. The `ride`
+# It starts at rest in its static equilibrium on one second of flat road. The `ride`
 # outcome reports the peak heave, roll and pitch, the CG's vertical acceleration and each tyre's load
 # swing; the bag holds the whole response.
 /**:
@@ -25,14 +25,12 @@
       wheel_y_m: [0.6, -0.6, 0.6, -0.6]        # ride paper Table 1: track 1.2 m
       wheel_z_m: [-0.35, -0.35, -0.35, -0.35]
     init:
-      # At the static equilibrium's height and pitch (wheel loads 1349 N front, 1104 N rear: tyres 8.2 mm
-      # and springs 49 mm deflected on average; one init.suspension_travel_m for all four cannot start
-      # the front springs at their 55 mm and the rear at their 43 mm), so the start settles within the
-      # flat second: 2.3 mrad of pitch at 0.3 s, a few tenths of a mrad at 1 s.
-      hull_position_m: [0.0, 0.0, 0.59187]
-      hull_pitch_deg: 0.5115                   # the static pitch, nose down (CG 0.1 m ahead of mid-wheelbase)
+      # At rest in the static equilibrium (solved before the run): CG 0.5919 m above the ground, pitched
+      # 0.511 deg nose down (the CG 0.1 m ahead of mid-wheelbase), front springs 55.3 mm and rear 42.7 mm
+      # deflected, tyre loads 1352 N front and 1100 N rear; the flat road before the sweep is at rest.
+      static: true
+      hull_position_m: [0.0, 0.0, 0.59187]     # x and y kept; z solved
       speed_mps: 19.444444                     # 70 km/h
-      suspension_travel_m: 0.049
     substrate:
       angle_deg: 0.0                           # flat ground under the road
       road:

@@ -1,20 +1,21 @@
 """Small-amplitude sweeps through the real lockstep against the independent linear 7-DOF ride model
 (egress_vehicle.ride_reference): scenarios/ride_bounce_sweep.yaml shortened to a 100 m sweep of 2 mm from
 0.5 Hz to 16 Hz at 70 km/h (through body pitch, about 1 Hz, bounce, 2.4 Hz, and wheel hop, 11-13 Hz), as a
-bounce sweep, a roll sweep and the same start on a flat road.
+bounce sweep and a roll sweep, each from rest in its static equilibrium (init.static).
 
 * Natural frequencies: each sweep's recorded coordinates and rates identify a linear model by least
   squares (egress_supervisor.ride_response), whose eigenvalues give the node response's natural
   frequencies: the bounce sweep the symmetric modes (bounce, pitch, each axle's wheel hop), the roll sweep
   the antisymmetric ones (roll, each axle's tramp). The fit is exact on the reference's own response
   (test below), so what is left is the nodes' physics against the model's.
-* Transmissibility: road under the front wheels to heave and pitch, Y(f)/R(f) over the bounce record
-  with the flat run's response (the settling of the start, which is not at the equilibrium of every
-  wheel) subtracted, so the record starts and ends at rest; heave away from the notch where the front and
-  rear inputs cancel (v / 2L), pitch from 1.1 Hz to 2 Hz below its notch (v / L). Below 1.1 Hz, where the
-  pitch input 1 - e^(-iωL/v) is small, the nodes' pitch is 2-4 % below the model's (0.8-1.0 Hz), a
-  difference not explained (docs/ride.md). Roll from the roll sweep's record as it is (its symmetric
-  start has no roll to settle), away from its notch (v / 2L).
+* Transmissibility: road under the front wheels to heave and pitch, Y(f)/R(f) over the bounce record, which
+  starts at rest and ends there; heave away from the notch where the front and rear inputs cancel
+  (v / 2L), pitch from 1.1 Hz to 2 Hz below its notch (v / L). Below 1.1 Hz, where the pitch input
+  1 - e^(-iωL/v) is small, the nodes' pitch is 2-4 % below the model's: the road's second-order fore-aft
+  tyre force (its mean a drag of 2 N, the dampers' work, which slows the vehicle by 0.14 %) pitches the
+  body by up to 3e-5 rad, a response quadratic in the amplitude that the linear model has no term for
+  (docs/ride.md). With the nodes' fore-aft tyre force beyond the model's slope term as an input of the
+  model, pitch agrees within 2 % from 0.8 Hz. Roll from the roll sweep, away from its notch (v / 2L).
 
 Why 2 % is attainable: at 2 mm the tyres never leave the road and every force is linear but for terms
 of order (amplitude / wheel height)^2; the implicit midpoint rule at 2 ms shifts a 13 Hz mode by
@@ -28,6 +29,8 @@ import numpy as np
 import pytest
 import scipy.signal
 
+from egress_msgs_py import topics
+from egress_supervisor.bag import payloads
 from egress_supervisor.ride_response import RideRecord, identified_frequencies, transmissibility
 from egress_vehicle.ride_reference import RideConfig, RideReference
 
@@ -39,10 +42,14 @@ ANTISYMMETRIC = {"roll": "roll", "front tramp": "front tramp", "rear tramp": "re
 
 
 @pytest.fixture(scope="module")
-def runs(recorded_run):
-    return {kind: RideRecord.from_run(recorded_run("ride_bounce_sweep.yaml", DURATION, **SWEEP,
-                                                   **{"substrate.road.kind": kind}))
-            for kind in ("bounce_sweep", "roll_sweep", "flat")}
+def run_dirs(recorded_run):
+    return {kind: recorded_run("ride_bounce_sweep.yaml", DURATION, **SWEEP, **{"substrate.road.kind": kind})
+            for kind in ("bounce_sweep", "roll_sweep")}
+
+
+@pytest.fixture(scope="module")
+def runs(run_dirs):
+    return {kind: RideRecord.from_run(run_dir) for kind, run_dir in run_dirs.items()}
 
 
 def _weights(ref: RideReference, names: list[str]) -> np.ndarray:
@@ -88,26 +95,55 @@ def test_the_identification_is_exact_on_the_reference_response(runs):
         assert found[name][0] == pytest.approx(ref.modes()[model_name].natural_hz, rel=1e-4)
 
 
+def _bounce_bands(run: RideRecord, ref: RideReference, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Heave away from its notch, where the front and rear inputs cancel (v / 2L), and pitch below 2 Hz under
+    its notch (v / L)."""
+    notch_heave = ref.road_speed / (2 * np.ptp(run.wheel_x))
+    return np.abs(f - notch_heave) > 1.0, f < 2 * notch_heave - 2.0
+
+
 def test_heave_and_pitch_transmissibility_match_the_7dof_model_within_2_percent(runs):
-    sweep, flat = runs["bounce_sweep"], runs["flat"]
-    n = min(len(sweep.t), len(flat.t))
-    t = sweep.t[:n]
-    response = sweep.q[:n] - flat.q[:n]
-    assert np.all(np.max(np.abs(response[-50:, :2]), axis=0) < 0.02 * np.max(np.abs(response[:, :2]), axis=0))  # at rest
-    front_road = sweep.road[:n, sweep.front].mean(axis=1)
+    sweep = runs["bounce_sweep"]
+    assert np.all(np.max(np.abs(sweep.q[-50:, :2]), axis=0) < 0.02 * np.max(np.abs(sweep.q[:, :2]), axis=0))  # at rest
+    front_road = sweep.road[:, sweep.front].mean(axis=1)
     ref = _reference(sweep)
     f = np.arange(0.8, 15.01, 0.1)
     model = ref.response(f, ref.track_inputs(f, float(np.mean(sweep.speed)), anti_phase=False))
-    notch_heave = ref.road_speed / (2 * np.ptp(sweep.wheel_x))    # front and rear inputs cancel in heave
-    notch_pitch = 2 * notch_heave                                  # and in pitch
-    for j, name, band in ((0, "heave", np.abs(f - notch_heave) > 1.0), (1, "pitch", (f >= 1.1) & (f < notch_pitch - 2.0))):
-        node = np.abs(transmissibility(t, front_road, response[:, j], f))
+    heave_band, pitch_band = _bounce_bands(sweep, ref, f)
+    for j, name, band in ((0, "heave", heave_band), (1, "pitch", pitch_band & (f >= 1.1))):
+        node = np.abs(transmissibility(sweep.t, front_road, sweep.q[:, j], f))
         ratio = node / np.abs(model[j])
         worst = int(np.argmax(np.abs(ratio[band] - 1)))
         peak = int(np.argmax(node))
         print(f"{name}: peak {node[peak]:.4g} at {f[peak]:.1f} Hz (7-DOF {np.max(np.abs(model[j])):.4g} at "
               f"{f[np.argmax(np.abs(model[j]))]:.1f} Hz), worst ratio {ratio[band][worst]:.4f} at {f[band][worst]:.1f} Hz")
         np.testing.assert_allclose(ratio[band], 1.0, atol=0.02)
+
+
+def test_pitch_below_1_1_hz_matches_the_7dof_model_given_the_nodes_second_order_fore_aft_force(run_dirs, runs):
+    """The model driven by the road and by the part of the nodes' fore-aft tyre force its slope term leaves out
+    (the recorded force less -F_t ṙ / v: its mean the road's drag) pitches as the nodes within 2 % from
+    0.8 Hz; the road alone leaves the nodes 2-4 % below the model there (the test above starts at 1.1 Hz)."""
+    sweep = runs["bounce_sweep"]
+    ref = _reference(sweep)
+    fore_aft = np.array([m.wheel_force[:, 0] for m in payloads(run_dirs["bounce_sweep"], topics.VEHICLE_LOADS)])
+    assert fore_aft.shape == sweep.road.shape
+    road_rate = np.gradient(sweep.road, sweep.t, axis=0)
+    beyond_slope = fore_aft + ref.tire_force_N * road_rate / ref.road_speed
+    assert np.mean(beyond_slope.sum(axis=1)) < -1.0          # a drag, N: the dampers' work slows the vehicle
+    a, b = ref.state_matrices
+    nq = ref.M.shape[0]
+    b = np.hstack([b, np.vstack([np.zeros((nq, sweep.road.shape[1])), np.linalg.solve(ref.M, ref.fore_aft)])])
+    system = scipy.signal.StateSpace(a, b, np.eye(a.shape[0]), np.zeros((a.shape[0], b.shape[1])))
+    _, x, _ = scipy.signal.lsim(system, np.hstack([sweep.road, road_rate, beyond_slope]), sweep.t)
+    front_road = sweep.road[:, sweep.front].mean(axis=1)
+    f = np.arange(0.8, 15.01, 0.1)
+    band = _bounce_bands(sweep, ref, f)[1]
+    node = np.abs(transmissibility(sweep.t, front_road, sweep.q[:, 1], f))
+    ratio = node[band] / np.abs(transmissibility(sweep.t, front_road, x[:, 1], f[band]))
+    print(f"pitch against the model with the fore-aft force: ratio {ratio.min():.4f}-{ratio.max():.4f} from 0.8 Hz; "
+          f"mean drag {-np.mean(beyond_slope.sum(axis=1)):.2f} N")
+    np.testing.assert_allclose(ratio, 1.0, atol=0.02)
 
 
 def test_roll_transmissibility_matches_the_7dof_model_within_2_percent(runs):

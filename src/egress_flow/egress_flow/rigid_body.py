@@ -40,7 +40,7 @@ from the structure of the wheel Jacobians, which are never formed.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -238,20 +238,35 @@ class BodiesConfig:
     """World position of the hull CG."""
     initial_pitch_deg: float
     """Hull pitch, positive nose down."""
-    initial_speed_mps: float
-    """Forward speed of hull and wheels along the hull's x axis."""
-    initial_suspension_travel_m: float
-    """Δz of every wheel."""
+    initial_velocity_mps: tuple[float, float, float]
+    """Velocity of hull and wheels, world: ``init.speed_mps`` along the hull's x axis (up a ramp the hull starts
+    on), or along the world x at a static start (level ground)."""
+    initial_travel_m: tuple[tuple[float, float], ...]
+    """(Δx, Δz) of each wheel."""
+    initial_roll_deg: float = 0.0
+    """Hull roll, positive left side up (the attitude is R_y(pitch) R_x(roll))."""
 
     @classmethod
     def from_params(cls, p: Mapping[str, Any]) -> BodiesConfig:
-        """The bodies of a validated parameter dict (``params.core``)."""
-        wheels = zip(p["vehicle.wheel_x_m"], p["vehicle.wheel_y_m"], p["vehicle.wheel_z_m"], strict=True)
-        return cls(hull_mass_kg=p["vehicle.hull_mass_kg"], hull_inertia_kgm2=tuple(p["vehicle.hull_inertia_kgm2"]),
-                   wheel_mass_kg=p["vehicle.wheel_mass_kg"], wheel_inertia_kgm2=tuple(p["vehicle.wheel_inertia_kgm2"]),
-                   wheel_attachments_m=tuple(wheels), gravity_mps2=p["sim.gravity_mps2"],
-                   initial_position_m=tuple(p["init.hull_position_m"]), initial_pitch_deg=p["init.hull_pitch_deg"],
-                   initial_speed_mps=p["init.speed_mps"], initial_suspension_travel_m=p["init.suspension_travel_m"])
+        """The bodies of a validated parameter dict (``params.core``); with ``init.static`` the hull's height,
+        pitch and roll and the wheels' travel are the linear model's static equilibrium (:mod:`.static_start`)."""
+        wheels = tuple(zip(p["vehicle.wheel_x_m"], p["vehicle.wheel_y_m"], p["vehicle.wheel_z_m"], strict=True))
+        config = cls(hull_mass_kg=p["vehicle.hull_mass_kg"], hull_inertia_kgm2=tuple(p["vehicle.hull_inertia_kgm2"]),
+                     wheel_mass_kg=p["vehicle.wheel_mass_kg"], wheel_inertia_kgm2=tuple(p["vehicle.wheel_inertia_kgm2"]),
+                     wheel_attachments_m=wheels, gravity_mps2=p["sim.gravity_mps2"],
+                     initial_position_m=tuple(p["init.hull_position_m"]), initial_pitch_deg=p["init.hull_pitch_deg"],
+                     initial_velocity_mps=tuple(quat_to_matrix(quat_about_axis(E_Y, np.radians(p["init.hull_pitch_deg"])))
+                                                [:, 0] * p["init.speed_mps"]),
+                     initial_travel_m=((0.0, p["init.suspension_travel_m"]),) * len(wheels))
+        if not p["init.static"]:
+            return config
+        from .static_start import LinearSupport, rest_state  # imported here: static_start builds on this module
+
+        x, y, _ = config.initial_position_m
+        rest = rest_state(VehicleBodies.from_config(config), LinearSupport.from_params(p), (x, y))
+        return replace(config, initial_position_m=(x, y, rest.hull_z_m), initial_pitch_deg=float(np.degrees(rest.pitch_rad)),
+                       initial_roll_deg=float(np.degrees(rest.roll_rad)), initial_velocity_mps=(p["init.speed_mps"], 0.0, 0.0),
+                       initial_travel_m=tuple((float(dx), float(dz)) for dx, dz in rest.travel_m))
 
 
 class VehicleBodies:
@@ -310,11 +325,8 @@ class VehicleBodies:
         c = config
         bodies = cls(c.hull_mass_kg, c.hull_inertia_kgm2, c.wheel_mass_kg, c.wheel_inertia_kgm2, c.wheel_attachments_m,
                      gravity=(0.0, 0.0, -c.gravity_mps2))
-        q = quat_about_axis(E_Y, np.radians(c.initial_pitch_deg))
-        R = quat_to_matrix(q)
-        travel = np.zeros((bodies.n, 2))
-        travel[:, 1] = c.initial_suspension_travel_m
-        bodies.set_state(c.initial_position_m, q, R @ E_X * c.initial_speed_mps, np.zeros(3), travel)
+        q = quat_mul(quat_about_axis(E_Y, np.radians(c.initial_pitch_deg)), quat_about_axis(E_X, np.radians(c.initial_roll_deg)))
+        bodies.set_state(c.initial_position_m, q, c.initial_velocity_mps, np.zeros(3), c.initial_travel_m)
         return bodies
 
     # ------------------------------------------------------------------ state access
@@ -448,6 +460,11 @@ class VehicleBodies:
             out[3:6] += sum_of_crosses(rho, b)
             out[6:] = b[:, ::2].ravel() + held.travel_force
         return out
+
+    def forces_at_rest(self, loads: Loads) -> np.ndarray:
+        """Q of gravity and ``loads`` in the current configuration with every speed zero (no velocity terms):
+        zero at a static equilibrium (:mod:`.static_start`)."""
+        return self._generalised_forces(self.rotation, self._rho(self.s), np.zeros(self.dof), _HeldLoads.of(loads, self))
 
     def _couplings(self, R: np.ndarray, rho: np.ndarray, loads: Loads) -> Couplings:
         """The couplings with a nonzero rate: the travel coordinates, then the contacts along J_iᵀ n_i."""

@@ -50,9 +50,9 @@ def test_param_refuses_a_bad_default():
 def test_read_scenario_merges_sections_and_flattens(tmp_path):
     f = tmp_path / "s.yaml"
     f.write_text("/**:\n  ros__parameters:\n    run:\n      duration_s: 2.0\n"
-                 "vehicle_node:\n  ros__parameters:\n    vehicle.model: linear\n    linear.tire_k_Npm: 1.0e5\n"
-                 "/supervisor:\n  ros__parameters:\n    vehicle: {model: linear, }\n    linear.tire_k_Npm: 1.0e5\n")
-    assert read_scenario(f) == {"run.duration_s": 2.0, "vehicle.model": "linear", "linear.tire_k_Npm": 1.0e5}
+                 "vehicle_node:\n  ros__parameters:\n    vehicle.model: linear\n    linear.tire_c_Nspm: 100.0\n"
+                 "/supervisor:\n  ros__parameters:\n    vehicle: {model: linear, }\n    linear.tire_c_Nspm: 100.0\n")
+    assert read_scenario(f) == {"run.duration_s": 2.0, "vehicle.model": "linear", "linear.tire_c_Nspm": 100.0}
     assert flatten({"a": {"b": {"c": 1}}, "d": 2}) == {"a.b.c": 1, "d": 2}
 
 
@@ -109,7 +109,7 @@ def test_missing_file(tmp_path):
 def test_supervisor_declares_everything_and_nodes_their_own():
     assert len(SCHEMA.for_node("supervisor")) == len(list(SCHEMA))
     flow = {p.name for p in SCHEMA.for_node("flow")}
-    assert "vehicle.hull_mass_kg" in flow and "linear.tire_k_Npm" not in flow
+    assert "vehicle.hull_mass_kg" in flow and "linear.tire_c_Nspm" not in flow
 
 
 def test_parameter_reference_is_up_to_date():

@@ -145,6 +145,15 @@ PARAMS: list[Param] = [
           T1 + ": initial vehicle speed 5 mph", BODY, min=-50.0, max=50.0),
     Param("init.suspension_travel_m", "double", 0.150, "m", "initial Δz of every wheel",
           T1 + ": initial suspension stroke 150 mm", BODY, min=-1.0, max=2.0),
+    Param("init.static", "bool", False, "-",
+          "start at rest in the static equilibrium of the linear model on level ground: the hull CG's height, its "
+          "pitch and roll and every wheel's travel (Δx, Δz) solved before the run (egress_flow.static_start), in "
+          "place of the z of init.hull_position_m, init.hull_pitch_deg and init.suspension_travel_m (its x and y "
+          "and init.speed_mps kept)",
+          "false: the start a scenario gives (a drop from a height, a vehicle afloat or on a ramp); one "
+          "init.suspension_travel_m cannot start springs of different loads at their equilibrium (the ride "
+          "vehicle's front springs carry 55 mm at rest, the rear 43 mm), and such a start settles for a second, "
+          "so the road scenarios set true", (F,)),
     # ------------------------------------------------------------------ substrate (section 2.1)
     Param("substrate.angle_deg", "double", 25.0, "deg", "ramp angle θ (0 = flat ground)", T1 + " (baseline 25 deg)",
           (F, V), min=0.0, max=60.0),
@@ -222,16 +231,16 @@ PARAMS: list[Param] = [
           "defaults are the ride paper's 400 kg vehicle (scenarios/drop_test.yaml)", (V,), choices=("wong", "linear")),
     # ------------------------------------------------------------------ linear ride model (ride paper Table 1)
     Param("linear.suspension_k_Npm", "double", 20e3, "N/m", "suspension spring rate, vertical",
-          "ride paper Table 1", (V,), min=0.0, max=1e9),
+          "ride paper Table 1", (F, V), min=0.0, max=1e9),
     Param("linear.suspension_c_Nspm", "double", 2e3, "N s/m", "suspension damping constant, vertical",
           "ride paper Table 1", (V,), min=0.0, max=1e8),
-    Param("linear.tire_k_Npm", "double", 150e3, "N/m", "tyre vertical spring rate", "ride paper Table 1", (V,),
+    Param("linear.tire_k_Npm", "double", 150e3, "N/m", "tyre vertical spring rate", "ride paper Table 1", (F, V),
           min=1.0, max=1e10),
     Param("linear.tire_c_Nspm", "double", 0.0, "N s/m", "tyre vertical damping",
           "the ride paper's tyre is a pure spring", (V,), min=0.0, max=1e8),
     Param("linear.horizontal_k_Npm", "double", 1e5, "N/m", "longitudinal wheel-hull spring rate",
           "not in the ride paper: puts the longitudinal mode of a 25 kg wheel near 10 Hz, typical of rubber-"
-          "bushed arms", (V,), min=0.0, max=1e10),
+          "bushed arms", (F, V), min=0.0, max=1e10),
     Param("linear.horizontal_c_Nspm", "double", 2e3, "N s/m", "longitudinal wheel-hull damping",
           "not in the ride paper: damping ratio about 0.6 for that 10 Hz mode", (V,), min=0.0, max=1e8),
 ]

@@ -12,6 +12,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from ..ramp_profile import RampProfile, ramp_fields
 from ..road_profile import road_violation
 
@@ -132,6 +134,30 @@ def _handling_outcome(values: Mapping[str, Any]) -> str | None:
     return "outcome.kind 'handling' needs handling.enabled true (the steering, tyre forces and driver it reports on)"
 
 
+STATIC_START = ("init.static", "vehicle.model", "flow.enabled", "init.hull_position_m", "vehicle.wheel_x_m",
+                "vehicle.wheel_y_m", "vehicle.wheel_radius_m", "substrate.angle_deg", "substrate.foot_x_m",
+                "substrate.foot_z_m", "substrate.height_m", *ROAD)
+
+
+def _static_start(values: Mapping[str, Any]) -> str | None:
+    if not values["init.static"]:
+        return None
+    if values["vehicle.model"] != "linear" or values["flow.enabled"]:
+        return (f"init.static true is not allowed with vehicle.model {values['vehicle.model']!r} and flow.enabled "
+                f"{values['flow.enabled']}: expected vehicle.model 'linear' and flow.enabled false (the static "
+                "equilibrium is the linear model's springs and tyres on dry ground)")
+    x0, y0, _ = values["init.hull_position_m"]
+    radius = values["vehicle.wheel_radius_m"]
+    x = x0 + np.asarray(values["vehicle.wheel_x_m"], dtype=float)[:, None] + np.array([-radius, 0.0, radius])
+    y = y0 + np.asarray(values["vehicle.wheel_y_m"], dtype=float)[:, None] + np.zeros(3)
+    ground = RampProfile.from_params(values).surface_z(x, y) - values["substrate.foot_z_m"]
+    if np.all(ground == 0.0):
+        return None
+    return (f"init.static true is not allowed with the ground under the wheels at the start {np.max(np.abs(ground)):.3g} m "
+            "off level: expected the wheels (within vehicle.wheel_radius_m of their centres' x at init.hull_position_m) "
+            "on the level ground before any ramp or road profile")
+
+
 RULES = (
     Rule(WHEEL_ARRAYS, "one entry per wheel in each: the three lists have the same length", _wheel_arrays),
     Rule(("substrate.angle_deg", "substrate.foot_x_m", "substrate.foot_z_m", "substrate.height_m",
@@ -166,4 +192,6 @@ RULES = (
          "the handling (steering, lateral tyre forces, driver) runs on the linear model with at least two axles",
          _handling_model),
     Rule(("outcome.kind", "handling.enabled"), "the handling outcome needs handling.enabled", _handling_outcome),
+    Rule(STATIC_START, "init.static starts the linear model (flow.enabled false) with every wheel on level ground, "
+         "within wheel_radius_m of its centre's x, before any ramp or road profile", _static_start),
 )

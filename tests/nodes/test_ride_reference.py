@@ -3,8 +3,9 @@
 0.5 Hz to 16 Hz at 70 km/h (through body pitch, about 1 Hz, bounce, 2.4 Hz, and wheel hop, 11-13 Hz), as a
 bounce sweep and a roll sweep, each from rest in its static equilibrium (init.static).
 
-* Natural frequencies: each sweep's recorded coordinates and rates identify a linear model by least
-  squares (egress_supervisor.ride_response), whose eigenvalues give the node response's natural
+* Natural frequencies: each sweep's recorded coordinates and rates, with the road and the forward speed as
+  inputs, identify a linear model by least squares (egress_supervisor.ride_response), whose eigenvalues
+  give the node response's natural
   frequencies: the bounce sweep the symmetric modes (bounce, pitch, each axle's wheel hop), the roll sweep
   the antisymmetric ones (roll, each axle's tramp). The fit is exact on the reference's own response
   (test below), so what is left is the nodes' physics against the model's.
@@ -58,6 +59,13 @@ def _weights(ref: RideReference, names: list[str]) -> np.ndarray:
     return np.array([body.get(n, 2.0 * ref.config.wheel_mass_kg) for n in names])
 
 
+def _inputs(run: RideRecord, road: np.ndarray) -> np.ndarray:
+    """The identification's inputs: the road and the forward speed (from its start), whose change is the
+    deceleration the road's second-order drag gives the freely rolling vehicle; it pitches the body, and
+    left out it biases the identified pitch damping by -4 % (0.277 against 0.289)."""
+    return np.column_stack([road, run.speed - run.speed[0]])
+
+
 def _reference(run: RideRecord) -> RideReference:
     return RideReference(RideConfig.from_params(run.params), road_speed_mps=float(np.mean(run.speed)))
 
@@ -68,7 +76,7 @@ def test_natural_frequencies_match_the_7dof_model_within_2_percent(runs, kind, m
     ref = _reference(run)
     names, q, qdot, road = run.axle_coordinates(anti_phase=kind == "roll_sweep")
     assert names == list(modes)
-    node = identified_frequencies(run.t, q, qdot, road, names, _weights(ref, names))
+    node = identified_frequencies(run.t, q, qdot, _inputs(run, road), names, _weights(ref, names))
     expected = ref.modes()
     for name, model_name in modes.items():
         f, zeta = node[name]
@@ -90,7 +98,7 @@ def test_the_identification_is_exact_on_the_reference_response(runs):
     model_run = RideRecord(t=run.t, q=x[:, :7], qdot=x[:, 7:], road=run.road, wheel_x=run.wheel_x,
                            wheel_y=run.wheel_y, speed=run.speed, params=run.params)
     names, q, qdot, road = model_run.axle_coordinates(anti_phase=False)
-    found = identified_frequencies(run.t, q, qdot, road, names, _weights(ref, names))
+    found = identified_frequencies(run.t, q, qdot, _inputs(run, road), names, _weights(ref, names))
     for name, model_name in SYMMETRIC.items():
         assert found[name][0] == pytest.approx(ref.modes()[model_name].natural_hz, rel=1e-4)
 

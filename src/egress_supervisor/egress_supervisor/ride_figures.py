@@ -7,9 +7,9 @@ a handling run gets :mod:`egress_supervisor.handling_figures`), for ``egress rep
   pitch (bounce) or roll (roll sweep), ``Y(f) / R(f)`` from the front wheels' first contact with the
   sweep to the end, the response about its final state
   (:func:`~egress_supervisor.ride_response.transmissibility`), with the linear 7-DOF model's
-  (:mod:`egress_vehicle.ride_reference`) at the run's mean speed. What is left of the start's settling
-  then (a scenario cannot start every spring at its equilibrium) shows below about 1.5 Hz;
-  tests/nodes/test_ride_reference.py removes it with a flat-road run;
+  (:mod:`egress_vehicle.ride_reference`) at the run's mean speed. The road scenarios start at rest in
+  their static equilibrium (``init.static``); a start off it would settle into the sweep, and its
+  settling would show below about 1.5 Hz;
 * ``float_heave.png`` (as its Fig. 9), with the water on: the CG's heave with the free decay fitted over
   its first period and
   the Archimedes equilibrium (:mod:`~egress_supervisor.float_response`), and the water's vertical force
@@ -46,7 +46,8 @@ CAPTIONS = {
     HISTORIES: "heave, pitch and roll of the hull, the road under the front wheels and each tyre's normal force "
                "(as the ride paper's Figs. 7-8)",
     TRANSMISSIBILITY: "transmissibility of the sweep from the road under the front wheels, with the linear "
-                      "7-DOF model's (the start's settling shows below about 1.5 Hz)",
+                      "7-DOF model's (a start off its static equilibrium, init.static false, would show its "
+                      "settling below about 1.5 Hz)",
     FLOAT: "the CG's heave with the fitted free decay and the Archimedes equilibrium, and the water's vertical "
            "force on the hull against the weight (as the ride paper's Fig. 9)",
 }

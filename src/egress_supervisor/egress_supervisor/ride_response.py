@@ -9,8 +9,10 @@ the road under each wheel, their transmissibility and the natural frequencies of
   over the samples (``scipy.integrate.trapezoid`` of ``x(t) e^{-2πift}``), no window: the record's ends
   are at rest.
 * Natural frequencies from the measured state: over one step h the recorded coordinates q and rates q̇
-  of a linear system obey ``x_{k+1} = A_d x_k + B_0 u_k + B_1 u_{k+1} + b`` (u the road heights, b
-  gravity's share); a least-squares fit of (A_d, B_0, B_1, b) to the record (each regressor scaled to
+  of a linear system obey ``x_{k+1} = A_d x_k + B_0 u_k + B_1 u_{k+1} + b`` (u the measured inputs: the
+  road heights, and for a vehicle on its own momentum its forward speed, whose change over a step is the
+  deceleration that the road's second-order drag gives and that pitches the body; b gravity's share); a
+  least-squares fit of (A_d, B_0, B_1, b) to the record (each regressor scaled to
   unit RMS) gives the continuous eigenvalues ``λ = log(μ(A_d)) / h`` (Ljung, *System Identification*,
   2nd ed., 1999, sec. 7.3, with the full state measured). A bounce sweep moves only the left-right
   symmetric coordinates (heave, pitch, each axle's mean hop), a roll sweep only the antisymmetric ones
@@ -110,10 +112,11 @@ def transmissibility(t: np.ndarray, road: np.ndarray, response: np.ndarray, f_hz
             / scipy.integrate.trapezoid(kernel * road, t, axis=1))
 
 
-def identified_frequencies(t: np.ndarray, q: np.ndarray, qdot: np.ndarray, road: np.ndarray,
+def identified_frequencies(t: np.ndarray, q: np.ndarray, qdot: np.ndarray, inputs: np.ndarray,
                            names: list[str], weights: np.ndarray) -> dict[str, tuple[float, float]]:
     """Natural frequency (Hz) and damping ratio of each mode the record shows, by name (module docstring).
 
+    ``inputs`` (samples, m) are the measured inputs u: the road heights, and any other (the forward speed).
     Each identified oscillating mode takes the name of the coordinate with the largest share of its
     ``weights``-weighted squared rate amplitude (the assignment with the largest total share); ``names``
     and ``weights`` (a mass or inertia per coordinate) follow the columns of q.
@@ -123,7 +126,7 @@ def identified_frequencies(t: np.ndarray, q: np.ndarray, qdot: np.ndarray, road:
     """
     h = float(np.mean(np.diff(t)))
     x = np.hstack([q, qdot])
-    regressors = np.hstack([x[:-1], road[:-1], road[1:], np.ones((len(t) - 1, 1))])
+    regressors = np.hstack([x[:-1], inputs[:-1], inputs[1:], np.ones((len(t) - 1, 1))])
     scale = np.sqrt(np.mean(regressors ** 2, axis=0))
     scale[scale == 0.0] = 1.0
     coef, *_ = np.linalg.lstsq(regressors / scale, x[1:], rcond=None)

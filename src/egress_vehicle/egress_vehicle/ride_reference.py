@@ -34,8 +34,10 @@ static equilibrium: z up, θ about the body's +y (positive nose down: a corner a
 The static equilibrium (spring forces F_i, heights h_i) is solved from the same linear model under
 gravity with the springs at their free length at ``wheel_z`` below the CG. Left out: the fore-aft
 compliance of the wheel carriers (the wheels are rigid fore and aft; a static condensation of a 100 kN/m
-carrier moves pitch by -0.04 %) and the gyroscopic moments of the spinning wheels (the 6DOF core leaves
-the spin out of the angular momentum too). The module is independent of the nodes: plain numpy/scipy
+carrier moves pitch by -0.04 %), the gyroscopic moments of the spinning wheels (the 6DOF core leaves
+the spin out of the angular momentum too) and, being linear, the road's second-order drag (the mean of the
+dynamic tyre load times the slope), which slows a freely rolling vehicle and so pitches it (docs/ride.md,
+"Pitch below 1.1 Hz"). The module is independent of the nodes: plain numpy/scipy
 from the parameters.
 """
 

@@ -18,7 +18,9 @@ from typing import Any
 
 import numpy as np
 
-from .polynomial import polyval
+from egress_msgs_py.compiled import jit
+
+from .polynomial import horner
 
 Array = np.ndarray
 
@@ -30,7 +32,8 @@ def limiter_damping_rate(zeta: float, wheel_mass: float, stiffness: float) -> fl
 
 def cylinder_spring(dz: Array, c_fcyl: Array, full_travel: float, dc_fcyl: Array | None = None
                     ) -> tuple[Array, Array]:
-    """F_S,spring,cyl = -Σ_{i=0}^{6} c_Fcyl,i Δz^i, held at its end values outside 0 < Δz <= Δz_r + Δz_j.
+    """F_S,spring,cyl = -Σ_{i=0}^{6} c_Fcyl,i Δz^i, held at its end values outside 0 < Δz <= Δz_r + Δz_j
+    (:func:`_cylinder_spring`).
 
     Args:
         dc_fcyl: the coefficients of the polynomial's derivative, if computed once beforehand.
@@ -38,27 +41,33 @@ def cylinder_spring(dz: Array, c_fcyl: Array, full_travel: float, dc_fcyl: Array
     Returns:
         (force on the wheel along hull z, N; -dF/dΔz, N/m).
     """
-    dz = np.asarray(dz, dtype=float)
+    c_fcyl = np.asarray(c_fcyl, dtype=float)
+    dc_fcyl = np.polynomial.polynomial.polyder(c_fcyl) if dc_fcyl is None else dc_fcyl
+    return _cylinder_spring(np.asarray(dz, dtype=float), c_fcyl, full_travel, np.asarray(dc_fcyl, dtype=float))
+
+
+@jit
+def _cylinder_spring(dz: Array, c_fcyl: Array, full_travel: float, dc_fcyl: Array) -> tuple[Array, Array]:
+    """:func:`cylinder_spring` with the derivative's coefficients given, compiled."""
     z = np.minimum(np.maximum(dz, 0.0), full_travel)
-    poly = np.polynomial.polynomial
-    dc_fcyl = poly.polyder(c_fcyl) if dc_fcyl is None else dc_fcyl
     inside = (dz > 0.0) & (dz <= full_travel)
-    return -polyval(z, c_fcyl), np.where(inside, polyval(z, dc_fcyl), 0.0)
+    return -horner(z, c_fcyl), np.where(inside, horner(z, dc_fcyl), 0.0)
 
 
+@jit
 def rebound_limiter(dz: Array, dw: Array, k_rl: float, beta_rl: float) -> tuple[Array, Array, Array]:
     """Rebound limiter: spring -k_rl Δz and one-sided damping -β_rl Δw for Δz <= 0, damping only while Δw <= 0.
 
     Returns:
         (force on the wheel, N; -dF/dΔz, N/m; -dF/dΔw, N s/m).
     """
-    dz, dw = np.asarray(dz, dtype=float), np.asarray(dw, dtype=float)
     active = dz <= 0.0
     k = k_rl * active
     c = beta_rl * (active & (dw <= 0.0))
     return -k * dz - c * dw, k, c
 
 
+@jit
 def jounce_limiter(dz: Array, dw: Array, k_jl: float, beta_jl: float, full_travel: float
                    ) -> tuple[Array, Array, Array]:
     """Jounce limiter (bump stop): -k_jl (Δz - Δz_r - Δz_j) and -β_jl Δw for Δz >= Δz_r + Δz_j.
@@ -68,7 +77,6 @@ def jounce_limiter(dz: Array, dw: Array, k_jl: float, beta_jl: float, full_trave
     Returns:
         (force on the wheel, N; -dF/dΔz, N/m; -dF/dΔw, N s/m).
     """
-    dz, dw = np.asarray(dz, dtype=float), np.asarray(dw, dtype=float)
     active = dz >= full_travel
     k = k_jl * active
     c = beta_jl * (active & (dw >= 0.0))
@@ -76,7 +84,8 @@ def jounce_limiter(dz: Array, dw: Array, k_jl: float, beta_jl: float, full_trave
 
 
 def cylinder_damping(dw: Array, c_betacyl: Array, dc_betacyl: Array | None = None) -> tuple[Array, Array]:
-    """F_S,damping,cyl = -β_cyl Δw with β_cyl = Σ_{i=0}^{3} c_βcyl,i Δw^i, β_cyl kept >= 0 (a damper only dissipates).
+    """F_S,damping,cyl = -β_cyl Δw with β_cyl = Σ_{i=0}^{3} c_βcyl,i Δw^i, β_cyl kept >= 0 (a damper only dissipates;
+    :func:`_cylinder_damping`).
 
     Args:
         dc_betacyl: the coefficients of dβ/dΔw, if computed once beforehand.
@@ -84,32 +93,57 @@ def cylinder_damping(dw: Array, c_betacyl: Array, dc_betacyl: Array | None = Non
     Returns:
         (force on the wheel, N; -dF/dΔw = β + Δw dβ/dΔw, N s/m).
     """
-    dw = np.asarray(dw, dtype=float)
-    poly = np.polynomial.polynomial
-    dc_betacyl = poly.polyder(c_betacyl) if dc_betacyl is None else dc_betacyl
-    beta_raw = polyval(dw, c_betacyl)
+    c_betacyl = np.asarray(c_betacyl, dtype=float)
+    dc_betacyl = np.polynomial.polynomial.polyder(c_betacyl) if dc_betacyl is None else dc_betacyl
+    return _cylinder_damping(np.asarray(dw, dtype=float), c_betacyl, np.asarray(dc_betacyl, dtype=float))
+
+
+@jit
+def _cylinder_damping(dw: Array, c_betacyl: Array, dc_betacyl: Array) -> tuple[Array, Array]:
+    """:func:`cylinder_damping` with the derivative's coefficients given, compiled."""
+    beta_raw = horner(dw, c_betacyl)
     positive = beta_raw > 0.0
     beta = np.where(positive, beta_raw, 0.0)
-    dbeta = np.where(positive, polyval(dw, dc_betacyl), 0.0)
+    dbeta = np.where(positive, horner(dw, dc_betacyl), 0.0)
     return -beta * dw, beta + dw * dbeta
 
 
+@jit
 def horizontal(dx: Array, du: Array, k_hor: float, beta_hor: float) -> tuple[Array, Array, Array]:
     """F_SH = -k_hor Δx - β_hor Δu (section 3.4), β_hor = 2 ζ_hor sqrt(m_w k_hor).
 
     Returns:
         (force on the wheel along hull x, N; k_hor; β_hor).
     """
-    dx, du = np.asarray(dx, dtype=float), np.asarray(du, dtype=float)
     return -k_hor * dx - beta_hor * du, np.full_like(dx, k_hor), np.full_like(dx, beta_hor)
 
 
-def _columns(x: Array, z: Array) -> Array:
-    """The (n, 2) array with columns x and z (np.stack costs several times more on a few wheels)."""
-    out = np.empty((x.shape[0], 2))
-    out[:, 0] = x
-    out[:, 1] = z
-    return out
+@jit
+def vertical(dz: Array, dw: Array, c_fcyl: Array, dc_fcyl: Array, full_travel: float, c_betacyl: Array,
+             dc_betacyl: Array, k_rl: float, beta_rl: float, k_jl: float, beta_jl: float
+             ) -> tuple[Array, Array, Array]:
+    """F_SV, the sum of the six vertical terms (cylinder spring and damping, rebound and jounce limiters), with
+    its rates (-dF/dΔz, -dF/dΔw)."""
+    f_s, k_s = _cylinder_spring(dz, c_fcyl, full_travel, dc_fcyl)
+    f_d, c_d = _cylinder_damping(dw, c_betacyl, dc_betacyl)
+    f_r, k_r, c_r = rebound_limiter(dz, dw, k_rl, beta_rl)
+    f_j, k_j, c_j = jounce_limiter(dz, dw, k_jl, beta_jl, full_travel)
+    return f_s + f_d + f_r + f_j, k_s + k_r + k_j, c_d + c_r + c_j
+
+
+@jit
+def _loads(travel: Array, rate: Array, c_fcyl: Array, dc_fcyl: Array, full_travel: float, c_betacyl: Array,
+           dc_betacyl: Array, k_rl: float, beta_rl: float, k_jl: float, beta_jl: float, k_hor: float,
+           beta_hor: float) -> tuple[Array, Array, Array]:
+    """The (n, 2) force, stiffness and damping of :meth:`Suspension.loads`: :func:`horizontal` in column 0,
+    :func:`vertical` in column 1."""
+    fx, kx, cx = horizontal(travel[:, 0], rate[:, 0], k_hor, beta_hor)
+    fz, kz, cz = vertical(travel[:, 1], rate[:, 1], c_fcyl, dc_fcyl, full_travel, c_betacyl, dc_betacyl,
+                          k_rl, beta_rl, k_jl, beta_jl)
+    force, stiffness, damping = np.empty((fx.shape[0], 2)), np.empty((fx.shape[0], 2)), np.empty((fx.shape[0], 2))
+    force[:, 0], stiffness[:, 0], damping[:, 0] = fx, kx, cx
+    force[:, 1], stiffness[:, 1], damping[:, 1] = fz, kz, cz
+    return force, stiffness, damping
 
 
 @dataclass(frozen=True)
@@ -173,18 +207,15 @@ class Suspension:
         self.beta_rl = limiter_damping_rate(c.zeta_rl, m_w, self.k_rl)
         self.beta_jl = limiter_damping_rate(c.zeta_jl, m_w, self.k_jl)
         self.beta_hor = limiter_damping_rate(c.zeta_hor, m_w, self.k_hor)
+        self._vertical_constants = (self.c_fcyl, self.dc_fcyl, self.full_travel, self.c_betacyl, self.dc_betacyl,
+                                    self.k_rl, self.beta_rl, self.k_jl, self.beta_jl)
 
     def vertical(self, dz: Array, dw: Array) -> tuple[Array, Array, Array]:
-        """F_SV, the sum of the six vertical terms, with its rates (-dF/dΔz, -dF/dΔw)."""
-        f_s, k_s = cylinder_spring(dz, self.c_fcyl, self.full_travel, self.dc_fcyl)
-        f_d, c_d = cylinder_damping(dw, self.c_betacyl, self.dc_betacyl)
-        f_r, k_r, c_r = rebound_limiter(dz, dw, self.k_rl, self.beta_rl)
-        f_j, k_j, c_j = jounce_limiter(dz, dw, self.k_jl, self.beta_jl, self.full_travel)
-        return f_s + f_d + f_r + f_j, k_s + k_r + k_j, c_d + c_r + c_j
+        """F_SV with its rates (:func:`vertical`) for this suspension."""
+        return vertical(np.asarray(dz, dtype=float), np.asarray(dw, dtype=float), *self._vertical_constants)
 
     def loads(self, travel: Array, rate: Array) -> SuspensionLoads:
         """Forces on the wheels for travel (n, 2) = (Δx, Δz) and rate (n, 2) = (Δu, Δw)."""
-        travel, rate = np.atleast_2d(travel), np.atleast_2d(rate)
-        fx, kx, cx = horizontal(travel[:, 0], rate[:, 0], self.k_hor, self.beta_hor)
-        fz, kz, cz = self.vertical(travel[:, 1], rate[:, 1])
-        return SuspensionLoads(force=_columns(fx, fz), stiffness=_columns(kx, kz), damping=_columns(cx, cz))
+        travel, rate = np.atleast_2d(np.asarray(travel, dtype=float)), np.atleast_2d(np.asarray(rate, dtype=float))
+        force, stiffness, damping = _loads(travel, rate, *self._vertical_constants, self.k_hor, self.beta_hor)
+        return SuspensionLoads(force=force, stiffness=stiffness, damping=damping)

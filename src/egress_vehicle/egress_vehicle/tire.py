@@ -21,10 +21,10 @@ from typing import Any
 
 import numpy as np
 
-from egress_msgs_py.compiled import from_python, ufunc
+from egress_msgs_py.compiled import from_python, jit, ufunc
 from egress_msgs_py.errors import ConfigError
 
-from .polynomial import polyval
+from .polynomial import horner, polyval
 
 Array = np.ndarray
 
@@ -62,9 +62,18 @@ def equilibrium_deflection(vehicle_mass: float, n_wheels: int, gravity: float, k
 
 
 # ---------------------------------------------------------------------------- contact patch
+# The per-wheel formulas below are compiled (``egress_msgs_py.compiled.jit``) and called on float arrays or
+# floats: :func:`patch` runs them all over the wheels in one kernel call per step. The functions that take a
+# fit's coefficients convert them (and a list or a number of deflections) to arrays first, then call their
+# compiled form.
+def _floats(x: Array | float) -> Array:
+    return np.asarray(x, dtype=float)
+
+
+@jit
 def deflection(d: Array, max_deflection: float) -> Array:
     """δ = d for d <= δ_max, else δ_max (section 3.5); 0 without overlap."""
-    return np.minimum(np.maximum(np.asarray(d, dtype=float), 0.0), max_deflection)
+    return np.minimum(np.maximum(d, 0.0), max_deflection)
 
 
 def mass_load_coefficients(p_inf: float, c_ml: Array) -> tuple[float, float, float]:
@@ -79,7 +88,7 @@ def mass_load_coefficients(p_inf: float, c_ml: Array) -> tuple[float, float, flo
 
 def mass_load(delta: Array, p_inf: float, c_ml: Array,
               a: tuple[float, float, float] | None = None) -> Array:
-    """Effective mass load m_L = Σ_{i=1}^{3} Σ_{j=0}^{3} c_mL,ij p_inf^j δ^i, kg.
+    """Effective mass load m_L = Σ_{i=1}^{3} Σ_{j=0}^{3} c_mL,ij p_inf^j δ^i, kg (:func:`_mass_load`).
 
     The printed form, Σ_i Σ_j 10^(c_ij p^j) d^i with j = 1..3, is read as this
     bivariate polynomial of the stated 3x4 matrix (row i: δ^i, column j: p^j), in
@@ -89,24 +98,38 @@ def mass_load(delta: Array, p_inf: float, c_ml: Array,
         c_ml: 12 coefficients, row-major (i = 1..3, j = 0..3).
         a: :func:`mass_load_coefficients` of ``p_inf`` and ``c_ml``, if computed once beforehand.
     """
-    a0, a1, a2 = mass_load_coefficients(p_inf, c_ml) if a is None else a
-    delta = np.asarray(delta, dtype=float)
+    return _mass_load(_floats(delta), *(mass_load_coefficients(p_inf, c_ml) if a is None else a))
+
+
+@jit
+def _mass_load(delta: Array, a0: float, a1: float, a2: float) -> Array:
+    """m_L = δ (a_1 + δ (a_2 + δ a_3)) with the :func:`mass_load_coefficients` a_i."""
     return delta * (a0 + delta * (a1 + delta * a2))
 
 
 def mass_load_rate(delta: Array, p_inf: float, c_ml: Array,
                    a: tuple[float, float, float] | None = None) -> Array:
-    """d m_L / d δ, kg/m (``a`` as in :func:`mass_load`)."""
-    a0, a1, a2 = mass_load_coefficients(p_inf, c_ml) if a is None else a
-    delta = np.asarray(delta, dtype=float)
+    """d m_L / d δ, kg/m (``a`` as in :func:`mass_load`; :func:`_mass_load_rate`)."""
+    return _mass_load_rate(_floats(delta), *(mass_load_coefficients(p_inf, c_ml) if a is None else a))
+
+
+@jit
+def _mass_load_rate(delta: Array, a0: float, a1: float, a2: float) -> Array:
+    """d m_L / d δ = a_1 + δ (2 a_2 + 3 δ a_3) with the :func:`mass_load_coefficients` a_i."""
     return a0 + delta * (2.0 * a1 + 3.0 * delta * a2)
 
 
 def contact_length(delta: Array, radius: float, c_lt: Array) -> Array:
-    """l_t = 2 sqrt(D_w δ - δ²) Σ_{i=0}^{2} c_lt,i δ^i (printed with d² under the root, see errata)."""
-    delta = np.asarray(delta, dtype=float)
+    """l_t = 2 sqrt(D_w δ - δ²) Σ_{i=0}^{2} c_lt,i δ^i (printed with d² under the root, see errata;
+    :func:`_contact_length`)."""
+    return _contact_length(_floats(delta), radius, _floats(c_lt))
+
+
+@jit
+def _contact_length(delta: Array, radius: float, c_lt: Array) -> Array:
+    """l_t of :func:`contact_length`, compiled."""
     chord = 2.0 * np.sqrt(np.maximum(2.0 * radius * delta - delta**2, 0.0))
-    return chord * polyval(delta, c_lt)
+    return chord * horner(delta, c_lt)
 
 
 def width(delta: Array, c_b: Array) -> Array:
@@ -114,49 +137,66 @@ def width(delta: Array, c_b: Array) -> Array:
     return polyval(delta, c_b)
 
 
+@jit
 def min_dimension(length: Array, tyre_width: Array) -> Array:
     """Contact patch minimum dimension b = min(l_t, b_ti) (Wong 2008)."""
     return np.minimum(length, tyre_width)
 
 
 def half_angle(delta: Array, radius: float, c_thetac: Array) -> Array:
-    """Compression half-angle θ_c = acos(1 - δ/R_w) Σ_{i=0}^{2} c_θc,i δ^i, rad."""
-    delta = np.asarray(delta, dtype=float)
-    return np.arccos(np.minimum(np.maximum(1.0 - delta / radius, -1.0), 1.0)) * polyval(delta, c_thetac)
+    """Compression half-angle θ_c = acos(1 - δ/R_w) Σ_{i=0}^{2} c_θc,i δ^i, rad (:func:`_half_angle`)."""
+    return _half_angle(_floats(delta), radius, _floats(c_thetac))
 
 
+@jit
+def _half_angle(delta: Array, radius: float, c_thetac: Array) -> Array:
+    """θ_c of :func:`half_angle`, compiled."""
+    return np.arccos(np.minimum(np.maximum(1.0 - delta / radius, -1.0), 1.0)) * horner(delta, c_thetac)
+
+
+@jit
 def motion_resistance_parameter(delta: Array, section_height: float, k_e: float) -> Array:
     """ε = 1 - exp(-k_e δ / h), k_e = 7 radial, 15 bias ply (Wong 2008)."""
-    return 1.0 - np.exp(-k_e * np.asarray(delta, dtype=float) / section_height)
+    return 1.0 - np.exp(-k_e * delta / section_height)
 
 
+@jit
 def footprint_area(delta: Array, c_a0: float, c_a1: float) -> Array:
     """A_fp = c_A0 δ^c_A1, m²."""
-    return c_a0 * np.power(np.maximum(np.asarray(delta, dtype=float), 0.0), c_a1)
+    return c_a0 * np.power(np.maximum(delta, 0.0), c_a1)
 
 
 # ---------------------------------------------------------------------------- forces
+@jit
 def normal_force(d: Array, delta: Array, m_l: Array, k_n: float, gravity: float) -> Array:
     """F_N = m_L g + k_N (d - δ): the second term carries the load beyond δ_max (section 3.5)."""
-    return m_l * gravity + k_n * (np.asarray(d, dtype=float) - delta)
+    return m_l * gravity + k_n * (d - delta)
 
 
 def normal_force_rate(d: Array, max_deflection: float, p_inf: float, c_ml: Array, k_n: float,
                       gravity: float, a: tuple[float, float, float] | None = None) -> Array:
     """dF_N/dd: g dm_L/dδ while d < δ_max, k_N beyond (the linearisation sent to the 6DOF side).
 
-    ``a`` as in :func:`mass_load`.
+    ``a`` as in :func:`mass_load` (:func:`_normal_force_rate`).
     """
-    d = np.asarray(d, dtype=float)
-    return np.where(d < max_deflection, gravity * mass_load_rate(deflection(d, max_deflection), p_inf, c_ml, a), k_n)
+    a0, a1, a2 = mass_load_coefficients(p_inf, c_ml) if a is None else a
+    return _normal_force_rate(_floats(d), max_deflection, a0, a1, a2, k_n, gravity)
 
 
+@jit
+def _normal_force_rate(d: Array, max_deflection: float, a0: float, a1: float, a2: float, k_n: float,
+                       gravity: float) -> Array:
+    """dF_N/dd of :func:`normal_force_rate` with the :func:`mass_load_coefficients` a_i."""
+    return np.where(d < max_deflection, gravity * _mass_load_rate(deflection(d, max_deflection), a0, a1, a2), k_n)
+
+
+@jit
 def ground_pressure(f_n: Array, area: Array) -> Array:
     """p_g = F_N / A_fp (Wong 2008); 0 where there is no footprint."""
-    area = np.asarray(area, dtype=float)
-    return np.divide(f_n, area, out=np.zeros_like(area), where=area > 0.0)
+    return np.where(area > 0.0, f_n / np.where(area > 0.0, area, 1.0), 0.0)
 
 
+@jit
 def rolling_resistance(tyre_width: Array, radius: float, p_g: Array, eps: Array, theta_c: Array,
                        delta: Array) -> Array:
     """F_R = 3.581 b_ti D_w² p_g ε (0.0349 θ_c,deg - sin 2θ_c) / (2 θ_c,deg (R_w - δ)) (Wong 2008).
@@ -165,8 +205,8 @@ def rolling_resistance(tyre_width: Array, radius: float, p_g: Array, eps: Array,
     """
     theta_deg = np.degrees(theta_c)
     num = 3.581 * tyre_width * (2.0 * radius) ** 2 * p_g * eps * (0.0349 * theta_deg - np.sin(2.0 * theta_c))
-    den = 2.0 * theta_deg * (radius - np.asarray(delta, dtype=float))
-    return np.divide(num, den, out=np.zeros_like(num), where=theta_deg > 0.0)
+    den = 2.0 * theta_deg * (radius - delta)
+    return np.where(theta_deg > 0.0, num / np.where(theta_deg > 0.0, den, 1.0), 0.0)
 
 
 def slip(omega: Array, u: Array, radius: float, speed_floor: float) -> Array:
@@ -203,14 +243,15 @@ def target_peripheral_speed(u: Array, target_slip: float, speed_floor: float) ->
                     u + target_slip * np.maximum(np.abs(u), speed_floor))
 
 
+@jit
 def critical_slip(f_n: Array, length: Array, k_t: float, mu_p: float) -> Array:
-    """i_c = μ_p F_N / (k_t l_t²) (Wong 2008; printed without μ_p, see errata).
+    """i_c = μ_p F_N / (k_t l_t²) (Wong 2008; printed without μ_p, see errata); 1 without a patch.
 
     With μ_p the linear (adhesion) branch 0.5 k_t l_t² i meets the sliding branch
     at i = i_c, so F_T is continuous there.
     """
-    l2 = np.asarray(length, dtype=float) ** 2
-    return np.divide(mu_p * np.asarray(f_n, dtype=float), k_t * l2, out=np.ones_like(l2), where=l2 > 0.0)
+    l2 = length**2
+    return np.where(l2 > 0.0, mu_p * f_n / np.where(l2 > 0.0, k_t * l2, 1.0), 1.0)
 
 
 @dataclass(frozen=True)
@@ -248,13 +289,9 @@ class TractionCurve:
         Args:
             i_c: their :func:`critical_slip`, if computed beforehand.
         """
-        f_n = np.asarray(f_n, dtype=float)
-        kl2 = k_t * np.asarray(length, dtype=float) ** 2
-        i_c = np.minimum(critical_slip(f_n, length, k_t, mu_p) if i_c is None else i_c, 1.0)
-        one_m_ic = np.maximum(1.0 - i_c, 1e-12)
-        return cls(half_kl2=0.5 * kl2, critical=i_c, adhesion=mu_p * f_n / one_m_ic,
-                   adhesion_slip=mu_p * f_n / (2.0 * np.where(kl2 > 0.0, kl2, 1.0)),
-                   sliding=mu_s * f_n / one_m_ic, ceiling=mu_l * f_n)
+        f_n, length = _floats(f_n), _floats(length)
+        return cls(*_curve(f_n, length, critical_slip(f_n, length, k_t, mu_p) if i_c is None else i_c,
+                           k_t, mu_p, mu_s, mu_l))
 
     def unlimited(self, a: Array) -> Array:
         """F_T* at the slip magnitude ``a`` = |i| (>= 0)."""
@@ -263,6 +300,18 @@ class TractionCurve:
     def force(self, i: Array) -> Array:
         """F_T at the signed slip ``i``: F_T* signed by i, its magnitude limited at μ_L F_N."""
         return _force_of(i, self.half_kl2, self.critical, self.adhesion, self.adhesion_slip, self.sliding, self.ceiling)
+
+
+@jit
+def _curve(f_n: Array, length: Array, i_c: Array, k_t: float, mu_p: float, mu_s: float, mu_l: float
+           ) -> tuple[Array, Array, Array, Array, Array, Array]:
+    """The factors of :class:`TractionCurve` (its fields, in order) for normal forces, contact lengths and
+    critical slips (limited here at 1)."""
+    kl2 = k_t * length**2
+    i_c = np.minimum(i_c, 1.0)
+    one_m_ic = np.maximum(1.0 - i_c, 1e-12)
+    return (0.5 * kl2, i_c, mu_p * f_n / one_m_ic, mu_p * f_n / (2.0 * np.where(kl2 > 0.0, kl2, 1.0)),
+            mu_s * f_n / one_m_ic, mu_l * f_n)
 
 
 @ufunc(["f8(f8, f8, f8, f8, f8, f8)"])
@@ -412,6 +461,31 @@ class TireState:
     traction: TractionCurve
 
 
+@jit
+def patch(d: Array, in_contact: Array, max_deflection: float, radius: float, a_ml: tuple[float, float, float],
+          c_lt: Array, c_b: Array, c_thetac: Array, c_a0: float, c_a1: float, k_n: float, gravity: float,
+          section_height: float, k_e: float, k_t: float, mu_p: float, mu_s: float, mu_l: float) -> tuple:
+    """The fields of :class:`TireState` (in order, the traction curve as the tuple of :func:`_curve`) for
+    overlaps ``d`` of the wheels ``in_contact``, by the formulas above in one compiled call (section 3.5;
+    the parameters as in :class:`Tire`). Wheels without contact get zeros."""
+    d = np.where(in_contact, d, 0.0)
+    a0, a1, a2 = a_ml
+    delta = deflection(d, max_deflection)
+    m_l = _mass_load(delta, a0, a1, a2)
+    length = _contact_length(delta, radius, c_lt)
+    b_ti = horner(delta, c_b) * (delta > 0.0)     # width
+    theta = _half_angle(delta, radius, c_thetac)
+    area = footprint_area(delta, c_a0, c_a1)
+    f_n = np.maximum(normal_force(d, delta, m_l, k_n, gravity), 0.0) * in_contact
+    rate = _normal_force_rate(d, max_deflection, a0, a1, a2, k_n, gravity) * in_contact
+    p_g = ground_pressure(f_n, area)
+    eps = motion_resistance_parameter(delta, section_height, k_e)
+    i_c = critical_slip(f_n, length, k_t, mu_p)
+    return (delta, m_l, length, b_ti, min_dimension(length, b_ti), theta, eps, area, f_n, rate, p_g,
+            rolling_resistance(b_ti, radius, p_g, eps, theta, delta), i_c,
+            _curve(f_n, length, i_c, k_t, mu_p, mu_s, mu_l))
+
+
 @dataclass(frozen=True)
 class TireConfig:
     """The section-3.5 tyre's parameters (``tire.*``, ``substrate.mu_*``, ``vehicle.wheel_radius_m``,
@@ -500,31 +574,15 @@ class Tire:
         self.a_ml = mass_load_coefficients(self.p_inf, self.c_ml)
 
     def state(self, d: Array, in_contact: Array) -> TireState:
-        """Patch geometry and normal load for overlaps ``d`` (the middle section's first two steps, 4.5).
+        """Patch geometry and normal load for overlaps ``d`` (the middle section's first two steps, 4.5):
+        :func:`patch`.
 
         Wheels without contact get zeros throughout.
         """
-        d = np.where(in_contact, np.asarray(d, dtype=float), 0.0)
-        delta = deflection(d, self.max_deflection)
-        m_l = mass_load(delta, self.p_inf, self.c_ml, self.a_ml)
-        length = contact_length(delta, self.radius, self.c_lt)
-        b_ti = width(delta, self.c_b) * (delta > 0.0)
-        theta = half_angle(delta, self.radius, self.c_thetac)
-        area = footprint_area(delta, self.c_a0, self.c_a1)
-        f_n = np.maximum(normal_force(d, delta, m_l, self.k_n, self.gravity), 0.0) * in_contact
-        rate = normal_force_rate(d, self.max_deflection, self.p_inf, self.c_ml, self.k_n, self.gravity,
-                                 self.a_ml) * in_contact
-        p_g = ground_pressure(f_n, area)
-        eps = motion_resistance_parameter(delta, self.h, self.k_e)
-        i_c = critical_slip(f_n, length, self.k_t, self.mu_p)
-        return TireState(
-            deflection=delta, mass_load=m_l, contact_length=length, width=b_ti,
-            min_dimension=min_dimension(length, b_ti), half_angle=theta, motion_resistance=eps,
-            footprint_area=area, normal_force=f_n, normal_rate=rate, ground_pressure=p_g,
-            rolling_resistance=rolling_resistance(b_ti, self.radius, p_g, eps, theta, delta),
-            critical_slip=i_c,
-            traction=TractionCurve.of(f_n, length, self.k_t, self.mu_p, self.mu_s, self.mu_l, i_c),
-        )
+        *fields, curve = patch(_floats(d), np.asarray(in_contact, dtype=bool), self.max_deflection, self.radius,
+                               self.a_ml, self.c_lt, self.c_b, self.c_thetac, self.c_a0, self.c_a1, self.k_n,
+                               self.gravity, self.h, self.k_e, self.k_t, self.mu_p, self.mu_s, self.mu_l)
+        return TireState(*fields, traction=TractionCurve(*curve))
 
     def slip(self, omega: Array, u: Array) -> Array:
         """Signed slip of :func:`slip` with this tyre's radius and speed floor."""
@@ -585,5 +643,22 @@ class WheelTraction:
         return self.curve.force(self.slip(omega))
 
     def torque(self, omega: Array | float) -> Array:
-        """T_T = (R_w - δ) F_T at spin rates ``omega`` (:func:`tractive_torque`), N m."""
-        return self.lever * self.force(omega)
+        """T_T = (R_w - δ) F_T at spin rates ``omega`` (:func:`tractive_torque`), N m: :func:`_wheel_torques`,
+        one compiled call (the spin solver evaluates it a dozen times a step)."""
+        c = self.curve
+        return _wheel_torques(np.asarray(omega, dtype=float).ravel(), self.radius, self.u, self.u_scale, self.lever,
+                              c.half_kl2, c.critical, c.adhesion, c.adhesion_slip, c.sliding, c.ceiling)
+
+
+@jit
+def _wheel_torques(omega: Array, radius: float, u: Array, u_scale: Array, lever: Array, half_kl2: Array,
+                   critical: Array, adhesion: Array, adhesion_slip: Array, sliding: Array, ceiling: Array) -> Array:
+    """:meth:`WheelTraction.torque` in one loop over the wheels: the lever R_w - δ times :func:`_force` at the
+    slip :func:`_slip` of R_w ω (``omega`` holds one rate for all wheels or one each). The same kernels
+    and operations as the ufunc calls, without numpy's per-call cost on a few wheels."""
+    out = np.empty(u.size)
+    for j in range(u.size):
+        w = omega[0] if omega.size == 1 else omega[j]
+        i = _slip(radius * w, u[j], u_scale[j])
+        out[j] = lever[j] * _force(i, half_kl2[j], critical[j], adhesion[j], adhesion_slip[j], sliding[j], ceiling[j])
+    return out

@@ -44,10 +44,12 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
 
+from egress_msgs_py.compiled import jit
 from egress_msgs_py.ramp_profile import RampProfile, ramp_fields
 from egress_msgs_py.road_profile import RoadProfile
 
@@ -75,11 +77,13 @@ class Contact:
     in_contact: np.ndarray
 
 
+@jit
 def _smoothstep(u: np.ndarray) -> np.ndarray:
     u = np.minimum(np.maximum(u, 0.0), 1.0)
     return u * u * (3.0 - 2.0 * u)
 
 
+@jit
 def _clamped_to_end(x: np.ndarray, z: np.ndarray, dist: np.ndarray, nx: np.ndarray, nz: np.ndarray,
                     beyond: np.ndarray, end_x: float, end_z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Distance and unit direction from a face to points (x, z), where the points ``beyond`` its end
@@ -87,6 +91,64 @@ def _clamped_to_end(x: np.ndarray, z: np.ndarray, dist: np.ndarray, nx: np.ndarr
     rx, rz = x - end_x, z - end_z
     r = np.maximum(np.hypot(rx, rz), 1e-12)
     return (np.where(beyond, r, dist), np.where(beyond, rx / r, nx), np.where(beyond, rz / r, nz))
+
+
+@jit
+def _ramp_face(x: np.ndarray, z: np.ndarray, angle_rad: float, foot_x: float, foot_z: float, inflection_x: float,
+               top_z: float, transition: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Distance and direction (n_x, n_z) of points from the ramp plate, with the smoothed inflection point."""
+    if angle_rad == 0.0:   # flat: the plate is the half-line z = z_foot from the foot on
+        dist, nx, nz = z - foot_z, np.zeros_like(x), np.ones_like(x)
+        return _clamped_to_end(x, z, dist, nx, nz, x < foot_x, foot_x, foot_z)
+    w = max(transition, 1e-9)
+    angle = angle_rad * (1.0 - _smoothstep((x - (inflection_x - w / 2)) / w))
+    nx, nz = -np.sin(angle), np.cos(angle)
+    dist = nx * (x - inflection_x) + nz * (z - top_z)   # from the surface line pivoting about the inflection point
+    beyond = x - nx * dist < foot_x                      # the perpendicular lands below the foot: off the plate
+    return _clamped_to_end(x, z, dist, nx, nz, beyond, foot_x, foot_z)
+
+
+@jit
+def _ground_face(x: np.ndarray, z: np.ndarray, foot_x: float, foot_z: float
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Distance and direction of points from the ground half-line before the foot."""
+    dist, nx, nz = z - foot_z, np.zeros_like(x), np.ones_like(x)
+    return _clamped_to_end(x, z, dist, nx, nz, x > foot_x, foot_x, foot_z)
+
+
+@jit
+def _ramp_contact(c: np.ndarray, radius: float, angle_rad: float, foot_x: float, foot_z: float, inflection_x: float,
+                  top_z: float, transition: float, ground_before_foot: bool
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Overlap, normal, tangent and footprint centre of :meth:`Substrate.contact` on the ramp profile (the
+    larger overlap of the two faces at the foot, the overlap-weighted direction; module docstring)."""
+    x, z = c[:, 0], c[:, 2]
+    dist_r, nx_r, nz_r = _ramp_face(x, z, angle_rad, foot_x, foot_z, inflection_x, top_z, transition)
+    d_r = radius - dist_r
+    if ground_before_foot:
+        dist_g, nx_g, nz_g = _ground_face(x, z, foot_x, foot_z)
+        d_g = radius - dist_g
+    else:
+        d_g, nx_g, nz_g = np.full_like(x, -np.inf), np.zeros_like(x), np.ones_like(x)
+    overlap = np.maximum(d_g, d_r)
+    w_g, w_r = np.maximum(d_g, 0.0), np.maximum(d_r, 0.0)
+    free = (w_g + w_r) == 0.0                      # no contact: the direction of the nearer face
+    w_g = np.where(free, (d_g >= d_r) * 1.0, w_g)
+    w_r = np.where(free, (d_r > d_g) * 1.0, w_r)
+    nx, nz = w_g * nx_g + w_r * nx_r, w_g * nz_g + w_r * nz_r
+    norm = np.hypot(nx, nz)
+    return (overlap, *_frame(c, radius, overlap, nx / norm, nz / norm))
+
+
+@jit
+def _frame(c: np.ndarray, radius: float, overlap: np.ndarray, nx: np.ndarray, nz: np.ndarray
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Normal (n_x, 0, n_z), tangent (n_z, 0, -n_x) and footprint centre c - normal (R - d) of wheels at ``c``."""
+    normal, tangent = np.zeros((c.shape[0], 3)), np.zeros((c.shape[0], 3))
+    normal[:, 0], normal[:, 2] = nx, nz
+    tangent[:, 0], tangent[:, 2] = nz, -nx
+    point = c - normal * np.expand_dims(radius - overlap, 1)
+    return normal, tangent, point
 
 
 @dataclass(frozen=True)
@@ -124,22 +186,14 @@ class Substrate(RampProfile):
                    ground_before_foot=p["substrate.ground_before_foot"])
 
     def _ramp_face(self, x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Distance and direction (n_x, n_z) of points from the ramp plate, with the smoothed inflection point."""
-        if self.angle_rad == 0.0:   # flat: the plate is the half-line z = z_foot from the foot on
-            dist, nx, nz = z - self.foot_z, np.zeros_like(x), np.ones_like(x)
-            return _clamped_to_end(x, z, dist, nx, nz, x < self.foot_x, self.foot_x, self.foot_z)
-        w = max(self.transition, 1e-9)
-        x_i, z_i = self.inflection_x, self.top_z
-        angle = self.angle_rad * (1.0 - _smoothstep((x - (x_i - w / 2)) / w))
-        nx, nz = -np.sin(angle), np.cos(angle)
-        dist = nx * (x - x_i) + nz * (z - z_i)      # from the surface line pivoting about the inflection point
-        beyond = x - nx * dist < self.foot_x          # the perpendicular lands below the foot: off the plate
-        return _clamped_to_end(x, z, dist, nx, nz, beyond, self.foot_x, self.foot_z)
+        """Distance and direction (n_x, n_z) of points from the ramp plate (:func:`_ramp_face`)."""
+        return _ramp_face(x, z, *self._plate)
 
-    def _ground_face(self, x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Distance and direction of points from the ground half-line before the foot."""
-        dist, nx, nz = z - self.foot_z, np.zeros_like(x), np.ones_like(x)
-        return _clamped_to_end(x, z, dist, nx, nz, x > self.foot_x, self.foot_x, self.foot_z)
+    @cached_property
+    def _plate(self) -> tuple[float, float, float, float, float, float]:
+        """The ramp plate's arguments of :func:`_ramp_face` after the points."""
+        return (float(self.angle_rad), float(self.foot_x), float(self.foot_z), float(self.inflection_x),
+                float(self.top_z), float(self.transition))
 
     def plate_overlap(self, centres: np.ndarray, radius: float) -> np.ndarray:
         """Overlap of round wheels of ``radius`` at ``centres`` (n, 3) with the ramp plate alone, m.
@@ -161,23 +215,8 @@ class Substrate(RampProfile):
         c = np.atleast_2d(np.asarray(centres, dtype=float))
         if not self.road.is_flat:
             return self._road_contact(c, radius)
-        x, z = c[:, 0], c[:, 2]
-        dist_r, nx_r, nz_r = self._ramp_face(x, z)
-        d_r = radius - dist_r
-        if self.ground_before_foot:
-            dist_g, nx_g, nz_g = self._ground_face(x, z)
-            d_g = radius - dist_g
-        else:
-            d_g, nx_g, nz_g = np.full_like(x, -np.inf), np.zeros_like(x), np.ones_like(x)
-        overlap = np.maximum(d_g, d_r)
-        w_g, w_r = np.maximum(d_g, 0.0), np.maximum(d_r, 0.0)
-        free = (w_g + w_r) == 0.0                      # no contact: the direction of the nearer face
-        w_g = np.where(free, (d_g >= d_r).astype(float), w_g)
-        w_r = np.where(free, (d_r > d_g).astype(float), w_r)
-        nx, nz = w_g * nx_g + w_r * nx_r, w_g * nz_g + w_r * nz_r
-        norm = np.hypot(nx, nz)
-        nx, nz = nx / norm, nz / norm
-        return _contact(c, radius, overlap, nx, nz)
+        overlap, normal, tangent, point = _ramp_contact(c, float(radius), *self._plate, bool(self.ground_before_foot))
+        return Contact(overlap=overlap, normal=normal, tangent=tangent, point=point, in_contact=overlap > 0)
 
     def _road_contact(self, c: np.ndarray, radius: float) -> Contact:
         """Contact of each wheel with its own track's profile (module docstring)."""
@@ -202,8 +241,5 @@ class Substrate(RampProfile):
 
 def _contact(c: np.ndarray, radius: float, overlap: np.ndarray, nx: np.ndarray, nz: np.ndarray) -> Contact:
     """The :class:`Contact` of wheels at centres ``c`` with ``overlap`` along the unit normals (n_x, 0, n_z)."""
-    normal, tangent = np.zeros((c.shape[0], 3)), np.zeros((c.shape[0], 3))  # (n_x, 0, n_z), (n_z, 0, -n_x)
-    normal[:, 0], normal[:, 2] = nx, nz
-    tangent[:, 0], tangent[:, 2] = nz, -nx
-    point = c - normal * (radius - overlap)[:, None]
+    normal, tangent, point = _frame(c, float(radius), overlap, nx, nz)
     return Contact(overlap=overlap, normal=normal, tangent=tangent, point=point, in_contact=overlap > 0)

@@ -4,8 +4,11 @@ Drives the vehicle model (``egress_vehicle.wong_vehicle.WongVehicle``) and the r
 (``egress_flow.rigid_body.VehicleBodies``) in one loop, as the two nodes do under the lockstep, over the
 first ``--seconds`` of ``scenarios/dry_ramp_25deg.yaml`` (the approach, the foot and the slope: every
 branch of the tyre and the powertrain), and times the vehicle's step alone: microseconds per step, the
-median of ``--repeats`` runs. With ``--against REV`` each run is repeated with the code of git revision
-REV (``bench/revision.py``), alternately with this tree's, and the ratio of the medians is printed.
+median of ``--repeats`` runs, the first step left out; and the model's start-up: importing the vehicle
+model (numba with it), building it and its first step, which loads the compiled kernels from numba's
+on-disk cache. With ``--against REV`` each run is repeated with the code of git revision
+REV (``bench/revision.py``), alternately with this tree's, and the ratios of the medians are printed; one
+short unrecorded run of each tree first fills numba's cache of that tree.
 
     .venv/bin/python bench/vehicle_step.py [--seconds 3] [--repeats 5] [--against REV]
 """
@@ -25,12 +28,17 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def child(seconds: float) -> dict:
+    t_start = time.perf_counter()
+    from egress_vehicle.node import make_model  # first, so that its start-up includes numba's import
+    t_import = time.perf_counter() - t_start
+
     from egress_flow.rigid_body import BodiesConfig, VehicleBodies
     from egress_msgs_py.params import SCHEMA, read_scenario
-    from egress_vehicle.node import make_model
 
     p = SCHEMA.validate(read_scenario(ROOT / "scenarios" / "dry_ramp_25deg.yaml"))
+    t0 = time.perf_counter()
     model = make_model(p)
+    start_up = t_import + time.perf_counter() - t0
     bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
     dt_ns = int(round(p["sim.dt_s"] * 1e9))
     dt = dt_ns * 1e-9
@@ -39,10 +47,14 @@ def child(seconds: float) -> dict:
         states = bodies.body_states(k * dt_ns, k)
         t0 = time.perf_counter()
         loads, _ = model.step(states, dt)
-        spent += time.perf_counter() - t0
+        if k == 0:  # the first step loads the compiled kernels it calls: start-up, not the step's cost
+            start_up += time.perf_counter() - t0
+        else:
+            spent += time.perf_counter() - t0
         bodies.step(dt, loads)
     end = bodies.body_states(steps * dt_ns, steps)
-    return {"us_per_step": spent / steps * 1e6, "steps": steps, "x_m": float(end.hull_position[0])}
+    return {"us_per_step": spent / (steps - 1) * 1e6, "start_up_s": start_up, "steps": steps,
+            "x_m": float(end.hull_position[0])}
 
 
 def main() -> None:
@@ -58,19 +70,27 @@ def main() -> None:
     with exported(args.against) as old_src:
         trees = [("this tree", None)] + ([(args.against, old_src)] if args.against else [])
         times: dict[str, list[float]] = {name: [] for name, _ in trees}
+        start_up: dict[str, list[float]] = {name: [] for name, _ in trees}
         where: dict[str, float] = {}
+        for _, src in trees:  # unrecorded: compiles what numba's cache lacks (an exported tree has none)
+            run_child(__file__, ["--child", "--seconds", "0.01"], src)
         for _ in range(args.repeats):
             for name, src in trees:
                 r = run_child(__file__, ["--child", "--seconds", str(args.seconds)], src)
                 times[name].append(r["us_per_step"])
+                start_up[name].append(r["start_up_s"])
                 where[name] = r["x_m"]
     print(f"Wong vehicle step, dry 25 deg climb, {args.seconds:g} s simulated, median of {args.repeats}:")
     for name, _ in trees:
         print(f"  {name:>12}: {statistics.median(times[name]):7.1f} us/step  (runs: "
               f"{', '.join(f'{t:.0f}' for t in times[name])}; hull x at the end {where[name]:.6f} m)")
+    for name, _ in trees:
+        print(f"  {name:>12}: start-up {statistics.median(start_up[name]):.3f} s  (runs: "
+              f"{', '.join(f'{t:.3f}' for t in start_up[name])})")
     if args.against:
-        ratio = statistics.median(times[args.against]) / statistics.median(times["this tree"])
-        print(f"  {args.against} / this tree: {ratio:.2f}")
+        for label, figures in (("step", times), ("start-up", start_up)):
+            ratio = statistics.median(figures[args.against]) / statistics.median(figures["this tree"])
+            print(f"  {label}, {args.against} / this tree: {ratio:.2f}")
     sys.stdout.flush()
 
 

@@ -1,9 +1,9 @@
 """Compiled kernels: numba's ``njit`` and ``vectorize`` with the compiled machine code cached on disk.
 
 The flow's per-cell and per-face loops (VOF fluxes, momentum transport sweeps, CG iterations, signed
-distances to the solids' outlines, bilinear sampling) and the vehicle's per-wheel traction and slip
-formulas are written as plain loops or scalar functions and compiled by numba (Lam, Pitrou & Seibert
-2015, "Numba: a LLVM-based Python JIT compiler"). Compiling them takes seconds; with ``cache=True``
+distances to the solids' outlines, bilinear sampling) and the vehicle's per-wheel formulas (contact, tyre,
+suspension, traction and slip) are written as plain loops, numpy expressions or scalar functions and
+compiled by numba (Lam, Pitrou & Seibert 2015, "Numba: a LLVM-based Python JIT compiler"). Compiling them takes seconds; with ``cache=True``
 numba stores the result next to the module (``__pycache__/*.nbi``, ``*.nbc``, beside the sources of an
 editable install) and later runs load it in milliseconds. Where that directory is not writable (an
 installed, read-only package) and ``NUMBA_CACHE_DIR`` is not set, the cache goes to the user's cache
@@ -48,19 +48,16 @@ jit = functools.partial(numba.njit, cache=True)
 
 ufunc = functools.partial(numba.vectorize, cache=True)
 """``numba.vectorize`` with the on-disk cache: a scalar kernel compiled to a numpy ufunc, callable from
-numpy (arrays broadcast) and from the other kernels."""
+numpy (arrays broadcast) and from the other kernels. Each is compiled, or loaded from the cache, when the
+module defining it is imported, a :data:`jit` kernel only at its first call, and loading a ufunc costs
+several times what loading a jit kernel does (``bench/vehicle_step.py`` prints the vehicle model's
+start-up)."""
 
 
-def from_python(kernel: Any) -> Callable[..., Any]:
-    """A :data:`ufunc` kernel for calls from Python on a few values (the wheels of a vehicle): its plain numpy
-    ufunc, which skips numba's Python-level dispatch (about 4 us a call), with the loop's floating-point
-    flags not reported. LLVM computes both sides of a branch and keeps one (a division by an operand the
-    branch does not take, say), so a flag raised in the loop does not mean a wrong value; a NaN or an
-    infinity in the result still shows in the result."""
-    plain = kernel.ufunc
-
-    def call(*args: Any) -> Any:
-        with np.errstate(all="ignore"):
-            return plain(*args)
-
-    return call
+def elementwise(kernel: Any) -> Callable[..., Any]:
+    """A scalar :data:`jit` kernel applied from Python to the elements of numpy arrays (broadcast against
+    each other; floats give a 0-d array): :class:`numpy.vectorize` of the kernel, one compiled call per
+    element. For a few values from Python (a test, a one-off evaluation); a step's inner loop calls the
+    kernel from another kernel instead. Unlike a :data:`ufunc` it costs nothing at import: the kernel is
+    loaded from the cache at its first call."""
+    return np.vectorize(kernel, otypes=[float])

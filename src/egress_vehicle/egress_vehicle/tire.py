@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from egress_msgs_py.compiled import from_python, jit, ufunc
+from egress_msgs_py.compiled import elementwise, jit
 from egress_msgs_py.errors import ConfigError
 
 from .polynomial import horner, polyval
@@ -221,15 +221,14 @@ def slip(omega: Array, u: Array, radius: float, speed_floor: float) -> Array:
     return _slip_of(radius * np.asarray(omega, dtype=float), u, np.maximum(np.abs(u), speed_floor))
 
 
-@ufunc(["f8(f8, f8, f8)"])
+@jit
 def _slip(peripheral: float, u: float, u_scale: float) -> float:
-    """:func:`slip` from R_w ω, u and max(|u|, v_0) (the part of the scale that does not depend on ω). A
-    compiled ufunc, as it is on the spin solver's inner loop: arrays broadcast, so one R_w ω serves all
-    wheels or each wheel has its own."""
+    """:func:`slip` from R_w ω, u and max(|u|, v_0) (the part of the scale that does not depend on ω), one
+    wheel: compiled, as it is on the spin solver's inner loop (:func:`_wheel_traction`)."""
     return min(max((peripheral - u) / max(abs(peripheral), u_scale), -1.0), 1.0)
 
 
-_slip_of = from_python(_slip)
+_slip_of = elementwise(_slip)
 
 
 def target_peripheral_speed(u: Array, target_slip: float, speed_floor: float) -> Array:
@@ -314,25 +313,25 @@ def _curve(f_n: Array, length: Array, i_c: Array, k_t: float, mu_p: float, mu_s:
             mu_s * f_n / one_m_ic, mu_l * f_n)
 
 
-@ufunc(["f8(f8, f8, f8, f8, f8, f8)"])
+@jit
 def _unlimited(a: float, half_kl2: float, critical: float, adhesion: float, adhesion_slip: float,
                sliding: float) -> float:
-    """F_T* of :class:`TractionCurve` at the slip magnitude ``a`` from the curve's factors (a compiled ufunc:
+    """F_T* of :class:`TractionCurve` at the slip magnitude ``a`` from the curve's factors, one wheel (compiled:
     the spin solver evaluates it a dozen times a step)."""
     if a <= critical:
         return half_kl2 * a
     return adhesion * (1.0 - adhesion_slip / max(a, critical)) * (1.0 - a) + sliding * (a - critical)
 
 
-@ufunc(["f8(f8, f8, f8, f8, f8, f8, f8)"])
+@jit
 def _force(i: float, half_kl2: float, critical: float, adhesion: float, adhesion_slip: float, sliding: float,
            ceiling: float) -> float:
-    """F_T of :class:`TractionCurve` at the signed slip ``i`` (a compiled ufunc)."""
+    """F_T of :class:`TractionCurve` at the signed slip ``i``, one wheel (compiled)."""
     magnitude = min(_unlimited(abs(i), half_kl2, critical, adhesion, adhesion_slip, sliding), ceiling)
     return magnitude if i > 0.0 else (-magnitude if i < 0.0 else 0.0 * magnitude)
 
 
-_unlimited_of, _force_of = from_python(_unlimited), from_python(_force)
+_unlimited_of, _force_of = elementwise(_unlimited), elementwise(_force)
 
 
 def tractive_force_unlimited(i: Array, f_n: Array, length: Array, k_t: float, mu_p: float, mu_s: float) -> Array:
@@ -634,31 +633,38 @@ class WheelTraction:
     radius: float
     lever: Array
 
+    def at(self, omega: Array | float) -> tuple[Array, Array, Array]:
+        """Signed slip (:func:`slip`), F_T (N) and T_T = (R_w - δ) F_T (:func:`tractive_torque`, N m) at spin
+        rates ``omega`` (one rate for all wheels, or one each): :func:`_wheel_traction`, one compiled call."""
+        c = self.curve
+        return _wheel_traction(np.asarray(omega, dtype=float).ravel(), self.radius, self.u, self.u_scale, self.lever,
+                               c.half_kl2, c.critical, c.adhesion, c.adhesion_slip, c.sliding, c.ceiling)
+
     def slip(self, omega: Array | float) -> Array:
-        """Signed slip (:func:`slip`) at spin rates ``omega`` (one rate for all wheels, or one each)."""
-        return _slip_of(self.radius * omega, self.u, self.u_scale)
+        """Signed slip (:func:`slip`) at spin rates ``omega``."""
+        return self.at(omega)[0]
 
     def force(self, omega: Array | float) -> Array:
         """F_T at spin rates ``omega``, N."""
-        return self.curve.force(self.slip(omega))
+        return self.at(omega)[1]
 
     def torque(self, omega: Array | float) -> Array:
-        """T_T = (R_w - δ) F_T at spin rates ``omega`` (:func:`tractive_torque`), N m: :func:`_wheel_torques`,
-        one compiled call (the spin solver evaluates it a dozen times a step)."""
-        c = self.curve
-        return _wheel_torques(np.asarray(omega, dtype=float).ravel(), self.radius, self.u, self.u_scale, self.lever,
-                              c.half_kl2, c.critical, c.adhesion, c.adhesion_slip, c.sliding, c.ceiling)
+        """T_T at spin rates ``omega``, N m (the spin solver evaluates it a dozen times a step)."""
+        return self.at(omega)[2]
 
 
 @jit
-def _wheel_torques(omega: Array, radius: float, u: Array, u_scale: Array, lever: Array, half_kl2: Array,
-                   critical: Array, adhesion: Array, adhesion_slip: Array, sliding: Array, ceiling: Array) -> Array:
-    """:meth:`WheelTraction.torque` in one loop over the wheels: the lever R_w - δ times :func:`_force` at the
-    slip :func:`_slip` of R_w ω (``omega`` holds one rate for all wheels or one each). The same kernels
-    and operations as the ufunc calls, without numpy's per-call cost on a few wheels."""
-    out = np.empty(u.size)
+def _wheel_traction(omega: Array, radius: float, u: Array, u_scale: Array, lever: Array, half_kl2: Array,
+                    critical: Array, adhesion: Array, adhesion_slip: Array, sliding: Array, ceiling: Array
+                    ) -> tuple[Array, Array, Array]:
+    """:meth:`WheelTraction.at` in one loop over the wheels: the slip :func:`_slip` of R_w ω, F_T by
+    :func:`_force` at that slip and the lever R_w - δ times F_T (``omega`` holds one rate for all wheels or
+    one each). The same kernels and operations as the ufunc calls, without numpy's per-call cost on a few
+    wheels."""
+    i, f_t, t_t = np.empty(u.size), np.empty(u.size), np.empty(u.size)
     for j in range(u.size):
         w = omega[0] if omega.size == 1 else omega[j]
-        i = _slip(radius * w, u[j], u_scale[j])
-        out[j] = lever[j] * _force(i, half_kl2[j], critical[j], adhesion[j], adhesion_slip[j], sliding[j], ceiling[j])
-    return out
+        i[j] = _slip(radius * w, u[j], u_scale[j])
+        f_t[j] = _force(i[j], half_kl2[j], critical[j], adhesion[j], adhesion_slip[j], sliding[j], ceiling[j])
+        t_t[j] = lever[j] * f_t[j]
+    return i, f_t, t_t

@@ -39,6 +39,7 @@ from typing import Any
 import numpy as np
 
 from egress_msgs_py import telemetry as tm
+from egress_msgs_py.compiled import jit
 from egress_msgs_py.errors import ConfigError, StepInputError
 from egress_msgs_py.frames import quat_to_matrix
 from egress_msgs_py.payloads import BodyStates, VehicleLoads
@@ -184,12 +185,10 @@ class WongVehicle:
             u = np.einsum("ij,ij->i", c.tangent, states.wheel_velocity)
         else:
             u = c.tangent @ np.asarray(states.hull_velocity, dtype=float)
-        slip0 = self.tire.slip(self.omega, u)
         # ---- middle section
         st = self.tire.state(c.overlap, c.in_contact)
-        overlap_rate = -np.einsum("ij,ij->i", c.normal, states.wheel_velocity)
-        c_n = 2.0 * self.tire_zeta * np.sqrt(self.wheel_mass * st.normal_rate)
-        f_normal = np.where(c.in_contact, np.maximum(st.normal_force + c_n * overlap_rate, 0.0), 0.0)
+        f_normal, c_n = normal_load(c.normal, np.asarray(states.wheel_velocity, dtype=float), st.normal_force,
+                                    st.normal_rate, c.in_contact, self.tire_zeta, self.wheel_mass)
         pressing = f_normal > 0.0
         if (c.in_contact & ~pressing).any():  # leaving the ground faster than the tyre recovers: no patch
             st = self.tire.state(c.overlap, pressing)
@@ -197,26 +196,23 @@ class WongVehicle:
         flow = np.asarray(states.wheel_flow_torque, dtype=float)
         flow = flow if flow.size == n else np.zeros(n)
         traction = self.tire.traction(u, st)
+        slip0 = traction.slip(self.omega)
         spin = self.powertrain.step(self.omega, u, slip0, flow, dt, traction.torque, self.tire.torque_bound(st))
         self.omega = spin.omega
-        i = traction.slip(spin.omega)
-        f_t = traction.curve.force(i)
-        over_floor = self.radius * spin.omega / self.tire.speed_floor
-        rolling = -st.rolling_resistance * np.minimum(np.maximum(over_floor, -1.0), 1.0)
-        self.contact_force = c.normal * f_normal[:, None] + c.tangent * (f_t + rolling)[:, None]
+        i, f_t, _ = traction.at(spin.omega)
+        (self.contact_force, wheel_force, rolling, contact_normal, contact_stiffness,
+         contact_damping) = wheel_loads(c.normal, c.tangent, f_normal, f_t, st.rolling_resistance,
+                                        self.radius * spin.omega / self.tire.speed_floor, submerged, self.buoyancy,
+                                        pressing, st.normal_rate, c_n)
         self.contact_point = c.point
-        wheel_force = self.contact_force.copy()
-        wheel_force[:, 2] += self.buoyancy * submerged
         susp = self.suspension.loads(states.suspension_travel, states.suspension_rate)
         hull_torque = -float(spin.torque.sum()) * rot[:, 1]
         speed = float(np.dot(states.hull_velocity, rot[:, 0]))
         prop_on, prop_rpm = self.control.commands(bool(c.in_contact.any()), speed, states.prop_water_fraction)
         loads = VehicleLoads(
             stamp_ns=states.stamp_ns, step=states.step,
-            wheel_force=wheel_force,
-            wheel_contact_normal=np.where(pressing[:, None], c.normal, 0.0),
-            wheel_contact_stiffness=np.where(pressing, st.normal_rate, 0.0),
-            wheel_contact_damping=np.where(pressing, c_n, 0.0),
+            wheel_force=wheel_force, wheel_contact_normal=contact_normal, wheel_contact_stiffness=contact_stiffness,
+            wheel_contact_damping=contact_damping,
             suspension_force=susp.force, suspension_stiffness=susp.stiffness, suspension_damping=susp.damping,
             hull_torque=hull_torque, wheel_spin_rate=spin.omega.copy(), prop_on=prop_on, prop_rpm=prop_rpm,
         )
@@ -238,3 +234,47 @@ class WongVehicle:
             tm.PROP_RPM: prop_rpm,
         }
         return loads, telemetry
+
+
+@jit
+def normal_load(normal: np.ndarray, velocity: np.ndarray, spring_force: np.ndarray, rate: np.ndarray,
+                in_contact: np.ndarray, zeta: float, wheel_mass: float) -> tuple[np.ndarray, np.ndarray]:
+    """The tyre's normal force with its damping, and the damping rate, of each wheel (section 4.5, middle).
+
+    F_N = max(F_N,spring + c_N dd/dt, 0) on the wheels in contact (0 elsewhere), with c_N = 2 ζ sqrt(m_w k_N)
+    (``rate`` the tyre's k_N = dF_N/dd) and dd/dt = -n · v the overlap rate of a wheel centre moving at v
+    against the substrate normal n.
+    """
+    c_n = 2.0 * zeta * np.sqrt(wheel_mass * rate)
+    f_normal = np.zeros(normal.shape[0])
+    for j in range(normal.shape[0]):
+        if in_contact[j]:
+            overlap_rate = -(normal[j, 0] * velocity[j, 0] + normal[j, 1] * velocity[j, 1]
+                             + normal[j, 2] * velocity[j, 2])
+            f_normal[j] = max(spring_force[j] + c_n[j] * overlap_rate, 0.0)
+    return f_normal, c_n
+
+
+@jit
+def wheel_loads(normal: np.ndarray, tangent: np.ndarray, f_normal: np.ndarray, f_t: np.ndarray,
+                rolling_resistance: np.ndarray, over_floor: np.ndarray, submerged: np.ndarray, buoyancy: float,
+                pressing: np.ndarray, normal_rate: np.ndarray, c_n: np.ndarray) -> tuple:
+    """The substrate's forces on the wheel centres and their linearisation (section 4.5, final).
+
+    The rolling resistance F_R opposes the spin, signed by R_w ω / v_0 limited to [-1, 1] (``over_floor``,
+    so it fades out below the slip's speed floor v_0); the contact force is F_N along the normal plus
+    F_T - F_R along the tangent; the wheel force adds the virtual buoyancy ρ g V upward on the
+    ``submerged`` wheels. The normal, k_N and c_N sent for the implicit coupling are zero on the wheels not
+    pressing on the substrate.
+
+    Returns:
+        (contact force (n, 3), wheel force (n, 3), signed rolling force along the tangent (n,), contact normal
+        (n, 3), contact stiffness (n,), contact damping (n,)).
+    """
+    rolling = -rolling_resistance * np.minimum(np.maximum(over_floor, -1.0), 1.0)
+    contact_force = normal * np.expand_dims(f_normal, 1) + tangent * np.expand_dims(f_t + rolling, 1)
+    wheel_force = contact_force.copy()
+    wheel_force[:, 2] += buoyancy * submerged
+    pressing_col = np.expand_dims(pressing, 1)
+    return (contact_force, wheel_force, rolling, np.where(pressing_col, normal, 0.0),
+            np.where(pressing, normal_rate, 0.0), np.where(pressing, c_n, 0.0))

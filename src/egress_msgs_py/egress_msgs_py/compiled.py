@@ -3,12 +3,12 @@
 The flow's per-cell and per-face loops (VOF fluxes, momentum transport sweeps, CG iterations, signed
 distances to the solids' outlines, bilinear sampling) and the vehicle's per-wheel formulas (contact, tyre,
 suspension, traction and slip) are written as plain loops, numpy expressions or scalar functions and
-compiled by numba (Lam, Pitrou & Seibert 2015, "Numba: a LLVM-based Python JIT compiler"). Compiling them takes seconds; with ``cache=True``
-numba stores the result next to the module (``__pycache__/*.nbi``, ``*.nbc``, beside the sources of an
-editable install) and later runs load it in milliseconds. Where that directory is not writable (an
-installed, read-only package) and ``NUMBA_CACHE_DIR`` is not set, the cache goes to the user's cache
-directory (``$XDG_CACHE_HOME/egress/numba``, default ``~/.cache``) or, failing that, to the temporary
-directory, so that a read-only installation still compiles only once per machine.
+compiled by numba (Lam, Pitrou & Seibert 2015, "Numba: a LLVM-based Python JIT compiler"). Compiling them
+takes seconds; with ``cache=True`` numba stores the result next to the module (``__pycache__/*.nbi``,
+``*.nbc``, beside the sources of an editable install) and later runs load it in milliseconds. Where that
+directory is not writable (an installed, read-only package) and ``NUMBA_CACHE_DIR`` is not set, the cache
+goes to the user's cache directory (``$XDG_CACHE_HOME/egress/numba``, default ``~/.cache``) or, failing
+that, to the temporary directory, so that a read-only installation still compiles only once per machine.
 """
 
 from __future__ import annotations

@@ -38,7 +38,9 @@ from typing import Any
 
 import numpy as np
 
-from .polynomial import polyval
+from egress_msgs_py.compiled import jit
+
+from .polynomial import horner
 from .tire import implicit_spin, implicit_spin_one, target_peripheral_speed
 
 Array = np.ndarray
@@ -128,10 +130,10 @@ class Powertrain:
         self.rolling_radius = self.radius - delta_eq
 
     def available_torque(self, v_eq: Array) -> Array:
-        """T_AP,i for each wheel's equivalent speed (scaled by ``powertrain.torque_scale``), N m."""
-        v = np.minimum(np.maximum(np.asarray(v_eq, dtype=float), 0.0), self.v_max)
-        force = np.maximum(polyval(v, self.c_apf), 0.0)
-        return self.scale * force / self.n * self.rolling_radius
+        """T_AP,i for each wheel's equivalent speed (scaled by ``powertrain.torque_scale``), N m
+        (:func:`available_torque`)."""
+        return available_torque(np.asarray(v_eq, dtype=float), self.c_apf, self.v_max, self.scale, self.n,
+                                self.rolling_radius)
 
     def target_omega(self, u: Array) -> Array:
         """Spin rate at which each wheel's slip equals i_tar for its hull speed u (section 4.4 item 5)."""
@@ -214,6 +216,15 @@ class Powertrain:
             return with_torque(omega)
         needed = i_sum * (cap - mean0) / dt - flow + group_torque(cap)
         return with_torque(cap if needed >= 0.0 else solve(0.0))
+
+
+@jit
+def available_torque(v_eq: Array, c_apf: Array, v_max: float, scale: float, n: int, rolling_radius: float) -> Array:
+    """T_AP,i = scale · max(Σ_j C_APF,j v^j, 0) / n · (R_w - δ_eq) with v = v_eq clipped to [0, v_max], N m
+    (module docstring)."""
+    v = np.minimum(np.maximum(v_eq, 0.0), v_max)
+    force = np.maximum(horner(v, c_apf), 0.0)
+    return scale * force / n * rolling_radius
 
 
 def _scatter(base: Array, mask: Array, values: Array) -> Array:

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -231,13 +232,13 @@ def _slip(peripheral: float, u: float, u_scale: float) -> float:
 _slip_of = elementwise(_slip)
 
 
+@jit
 def target_peripheral_speed(u: Array, target_slip: float, speed_floor: float) -> Array:
     """R_w ω at which :func:`slip` equals ``target_slip`` (0 < target < 1) for hull speed u.
 
     R_w ω = u / (1 - i_tar) once u >= (1 - i_tar) v_0 (the paper's slip), else
     u + i_tar max(|u|, v_0) (the floored slip); continuous in u.
     """
-    u = np.asarray(u, dtype=float)
     return np.where(u >= (1.0 - target_slip) * speed_floor, u / (1.0 - target_slip),
                     u + target_slip * np.maximum(np.abs(u), speed_floor))
 
@@ -636,9 +637,14 @@ class WheelTraction:
     def at(self, omega: Array | float) -> tuple[Array, Array, Array]:
         """Signed slip (:func:`slip`), F_T (N) and T_T = (R_w - δ) F_T (:func:`tractive_torque`, N m) at spin
         rates ``omega`` (one rate for all wheels, or one each): :func:`_wheel_traction`, one compiled call."""
+        return _wheel_traction(np.asarray(omega, dtype=float).ravel(), self.radius, self._table)
+
+    @cached_property
+    def _table(self) -> Array:
+        """The rows of :func:`_wheel_traction`: u, max(|u|, v_0), R_w - δ and the curve's factors, (9, n)."""
         c = self.curve
-        return _wheel_traction(np.asarray(omega, dtype=float).ravel(), self.radius, self.u, self.u_scale, self.lever,
-                               c.half_kl2, c.critical, c.adhesion, c.adhesion_slip, c.sliding, c.ceiling)
+        return np.array([self.u, self.u_scale, self.lever, c.half_kl2, c.critical, c.adhesion, c.adhesion_slip,
+                         c.sliding, c.ceiling], dtype=float)
 
     def slip(self, omega: Array | float) -> Array:
         """Signed slip (:func:`slip`) at spin rates ``omega``."""
@@ -654,17 +660,17 @@ class WheelTraction:
 
 
 @jit
-def _wheel_traction(omega: Array, radius: float, u: Array, u_scale: Array, lever: Array, half_kl2: Array,
-                    critical: Array, adhesion: Array, adhesion_slip: Array, sliding: Array, ceiling: Array
-                    ) -> tuple[Array, Array, Array]:
+def _wheel_traction(omega: Array, radius: float, table: Array) -> tuple[Array, Array, Array]:
     """:meth:`WheelTraction.at` in one loop over the wheels: the slip :func:`_slip` of R_w ω, F_T by
     :func:`_force` at that slip and the lever R_w - δ times F_T (``omega`` holds one rate for all wheels or
-    one each). The same kernels and operations as the ufunc calls, without numpy's per-call cost on a few
-    wheels."""
-    i, f_t, t_t = np.empty(u.size), np.empty(u.size), np.empty(u.size)
-    for j in range(u.size):
+    one each; ``table`` the rows u, max(|u|, v_0), R_w - δ, then the fields of :class:`TractionCurve` in
+    order, one column a wheel). The same kernels and operations as over arrays, without numpy's per-call cost
+    on a few wheels."""
+    n = table.shape[1]
+    i, f_t, t_t = np.empty(n), np.empty(n), np.empty(n)
+    for j in range(n):
         w = omega[0] if omega.size == 1 else omega[j]
-        i[j] = _slip(radius * w, u[j], u_scale[j])
-        f_t[j] = _force(i[j], half_kl2[j], critical[j], adhesion[j], adhesion_slip[j], sliding[j], ceiling[j])
-        t_t[j] = lever[j] * f_t[j]
+        i[j] = _slip(radius * w, table[0, j], table[1, j])
+        f_t[j] = _force(i[j], table[3, j], table[4, j], table[5, j], table[6, j], table[7, j], table[8, j])
+        t_t[j] = table[2, j] * f_t[j]
     return i, f_t, t_t

@@ -634,9 +634,10 @@ class WheelTraction:
     radius: float
     lever: Array
 
-    def at(self, omega: Array | float) -> tuple[Array, Array, Array]:
-        """Signed slip (:func:`slip`), F_T (N) and T_T = (R_w - δ) F_T (:func:`tractive_torque`, N m) at spin
-        rates ``omega`` (one rate for all wheels, or one each): :func:`_wheel_traction`, one compiled call."""
+    def at(self, omega: Array | float) -> Array:
+        """Rows: signed slip (:func:`slip`), F_T (N) and T_T = (R_w - δ) F_T (:func:`tractive_torque`, N m) at
+        spin rates ``omega`` (one rate for all wheels, or one each), (3, n): :func:`_wheel_traction`, one
+        compiled call."""
         return _wheel_traction(np.asarray(omega, dtype=float).ravel(), self.radius, self._table)
 
     @cached_property
@@ -660,17 +661,18 @@ class WheelTraction:
 
 
 @jit
-def _wheel_traction(omega: Array, radius: float, table: Array) -> tuple[Array, Array, Array]:
+def _wheel_traction(omega: Array, radius: float, table: Array) -> Array:
     """:meth:`WheelTraction.at` in one loop over the wheels: the slip :func:`_slip` of R_w ω, F_T by
     :func:`_force` at that slip and the lever R_w - δ times F_T (``omega`` holds one rate for all wheels or
     one each; ``table`` the rows u, max(|u|, v_0), R_w - δ, then the fields of :class:`TractionCurve` in
     order, one column a wheel). The same kernels and operations as over arrays, without numpy's per-call cost
-    on a few wheels."""
+    on a few wheels. Returns the rows slip, F_T, T_T, (3, n) (one array, not three: each array returned to
+    Python is boxed on its own)."""
     n = table.shape[1]
-    i, f_t, t_t = np.empty(n), np.empty(n), np.empty(n)
+    out = np.empty((3, n))
     for j in range(n):
         w = omega[0] if omega.size == 1 else omega[j]
-        i[j] = _slip(radius * w, table[0, j], table[1, j])
-        f_t[j] = _force(i[j], table[3, j], table[4, j], table[5, j], table[6, j], table[7, j], table[8, j])
-        t_t[j] = table[2, j] * f_t[j]
-    return i, f_t, t_t
+        out[0, j] = _slip(radius * w, table[0, j], table[1, j])
+        out[1, j] = _force(out[0, j], table[3, j], table[4, j], table[5, j], table[6, j], table[7, j], table[8, j])
+        out[2, j] = table[2, j] * out[1, j]
+    return out

@@ -1,7 +1,10 @@
-"""Where the compiled kernels' cache goes."""
+"""Where the compiled kernels' cache goes, and a scalar kernel over arrays from Python."""
 
 import os
 from pathlib import Path
+
+import numba
+import numpy as np
 
 from egress_msgs_py import compiled
 
@@ -26,3 +29,18 @@ def test_read_only_package_caches_in_the_user_cache(monkeypatch, tmp_path):
     monkeypatch.setattr(os, "access", lambda path, mode: Path(path) != package and real_access(path, mode))
     assert compiled._cache_dir() == str(tmp_path / "egress" / "numba")
     assert (tmp_path / "egress" / "numba").is_dir()
+
+
+@numba.njit
+def _clipped_ratio(a: float, b: float) -> float:
+    return min(a / b, 1.0)
+
+
+def test_elementwise_applies_a_scalar_kernel_over_broadcast_arrays():
+    ratio = compiled.elementwise(_clipped_ratio)
+    a = np.array([[0.5, 3.0, -2.0]])
+    b = np.array([[1.0], [4.0]])
+    out = ratio(a, b)
+    assert out.shape == (2, 3) and out.dtype == np.float64
+    np.testing.assert_array_equal(out, [[0.5, 1.0, -2.0], [0.125, 0.75, -0.5]])
+    assert ratio(3.0, 4.0) == 0.75 and np.ndim(ratio(3.0, 4.0)) == 0

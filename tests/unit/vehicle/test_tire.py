@@ -243,3 +243,20 @@ def test_implicit_spin_is_stable_and_step_size_robust(tyre):
     # All reach the balance T_T(ω) = T: the tractive force does not depend on the step size.
     for w in (fine, coarse, one_big):
         assert tyre.tractive_torque(np.array([w]), np.array([u]), st)[0] == pytest.approx(torque, rel=1e-6)
+
+
+def test_wheel_traction_in_one_call_gives_the_slip_and_the_curve_of_each_wheel(tyre):
+    """WheelTraction.at (one compiled loop over the wheels, its factors in one table) gives, bit for bit, the
+    slip, F_T and T_T of the formulas applied wheel by wheel: one rate for all wheels, or one rate each."""
+    d = np.array([0.0, 0.01, 0.03, 0.06715, 0.1, DMAX, 0.16, -0.02])
+    st = tyre.state(d, d > 0.0)
+    u = np.array([-1.5, -0.1, 0.0, 0.2, 1.0, 2.5, 4.0, 3.0])
+    traction = tyre.traction(u, st)
+    for omega in (np.linspace(-2.0, 9.0, 8), 3.1):
+        i = tire.slip(omega, u, R, tyre.speed_floor)
+        f_t = st.traction.force(i)
+        slip, force, torque = traction.at(omega)
+        assert slip.tobytes() == i.tobytes()
+        assert force.tobytes() == f_t.tobytes()
+        assert torque.tobytes() == ((R - st.deflection) * f_t).tobytes()
+        assert force[0] == force[7] == 0.0 and set(np.sign(force[1:7])) == {-1.0, 1.0}  # two wheels off, both signs

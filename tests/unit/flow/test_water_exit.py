@@ -8,7 +8,7 @@ from egress_flow.flow_config import FlowConfig
 from egress_flow.flow_solver import FlowSolver
 from egress_flow.immersed import ImmersedBody
 from egress_flow.rigid_body import Loads, VehicleBodies
-from egress_flow.validation.floating_box import BEACH, BEACH_RATE, DEPTH, TANK_HEIGHT, TANK_LENGTH, B
+from egress_flow.validation.floating_box import BEACH, BEACH_RATE, DEPTH, TANK_LENGTH, B
 
 DT = 0.005
 
@@ -16,7 +16,7 @@ DT = 0.005
 def _pull_out() -> tuple[np.ndarray, float]:
     """Rows (t, bottom above the still level, heave speed, flow force F_z, heave added mass, acceleration)."""
     res = 8
-    cfg = FlowConfig(length=TANK_LENGTH, height=TANK_HEIGHT + 0.8, cells_x=12 * res, cells_z=3 * res + 16,
+    cfg = FlowConfig(length=TANK_LENGTH, height=3.0 * B + 0.8, cells_x=12 * res, cells_z=3 * res + 16,  # 3 B of air
                      water_level=DEPTH, front="wall", damping_zones=(BEACH, BEACH), damping_rate=BEACH_RATE)
     m, g = 500.0 * B * B, cfg.fluids.gravity
     poly = np.array([(-B / 2, -B / 2), (B / 2, -B / 2), (B / 2, B / 2), (-B / 2, B / 2)])

@@ -26,11 +26,13 @@ def egress_25deg(tmp_path_factory, scenarios) -> tuple[dict, Path]:
     return json.loads((run_dir / "summary.json").read_text()), run_dir
 
 
-def test_the_wet_25deg_egress_runs_to_a_decision(egress_25deg):
+def test_the_wet_25deg_egress_climbs_out_of_the_water(egress_25deg):
     """The hull-flow coupling stays stable through the approach afloat, the wheels bearing with the hull
-    one to three cells above the plate, the climb to the crest and the squeeze of the water held between
-    hull and plate there: the run ends on a decided outcome, never on a blow-up, its phases come in the
-    order of an egress, and the hull's added mass the flow measures falls as the hull leaves the water."""
+    one to three cells above the plate, the climb and the hull leaving the water: the run ends on a decided
+    outcome, never on a blow-up, its phases come in the order of an egress, the vehicle climbs out (the
+    paper's baseline; the full-torque boundary lies between 29.4 and 30 deg, and 25 deg also climbs with
+    mu_p 0.45 and on the 2x grid), and the hull's added mass the flow measures falls as the hull leaves the
+    water."""
     summary, run_dir = egress_25deg
     assert summary["status"] == "succeeded", summary["reason"]
     o = summary["outcome"]
@@ -38,7 +40,9 @@ def test_the_wet_25deg_egress_runs_to_a_decision(egress_25deg):
     # measured 7.05 s: 12 m of water at about 1.7 m/s from the 5 mph start
     assert 6.0 < o["wheel_contact_at_s"] < 8.5
     assert o["wheel_contact_at_s"] < o["all_wheels_on_ramp_at_s"] < o["front_wheels_past_inflection_at_s"]
-    assert o["max_extent_m"] > 0.8 * o["slope_length_m"]
+    # measured: climbed at 15.26 s at 3.9 m/s, out of the water at 14.02 s, lowest speed 1.05 m/s
+    assert o["climbed"] and o["all_wheels_past_inflection_at_s"] > o["out_of_water_at_s"]
+    assert o["min_speed_mps"] > 0.5
     steps = bag.payloads(run_dir, topics.STEP_DONE)
     added = [s.values[telemetry.HULL_ADDED_MASS][1] for s in steps]
     # afloat the heave added mass is about 2.4 times the 28 t hull; it falls as the hull leaves the water

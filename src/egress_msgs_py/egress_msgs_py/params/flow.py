@@ -190,10 +190,10 @@ PARAMS += [
     Param("flow.added_mass_every_steps", "integer", 1, "-",
           "coupling steps between two measurements of the hull's added-mass operator from the flow's projection "
           "(at the next flow-window start)",
-          "1: every flow advance. Afloat and on the slope the operator changes by a few per cent in 10 steps, but "
-          "where water is squeezed between the hull and the ramp plate it changes by large factors within a few "
-          "steps: measured every 10 steps, the 25 deg egress diverged at the crest (14.3 s), measured every step it "
-          "ran to its decision (docs/flow.md); measuring adds about 40 % to a flow step", ("flow",),
+          "1: every flow advance, the safe choice where the operator changes fastest (a hull closing on a wall "
+          "or leaving the water, where it changes by large factors within a few steps). Afloat and on the slope "
+          "it changes by a few per cent in 10 steps, and measured every 10 steps the 25 deg egress gives the same "
+          "phases within 2 ms (docs/flow.md); measuring adds about 40 % to a flow step", ("flow",),
           min=1, max=100000),
     Param("flow.telemetry_every_steps", "integer", 50, "-",
           "coupling steps between two flow-telemetry messages (free surface; water fraction and velocity at cell "

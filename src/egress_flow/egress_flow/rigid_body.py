@@ -78,6 +78,12 @@ def quat_about_axis(axis: np.ndarray, angle: float) -> np.ndarray:
     return np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * axis / np.linalg.norm(axis)])
 
 
+def attitude(pitch_rad: float, roll_rad: float = 0.0) -> np.ndarray:
+    """Quaternion of R = R_y(θ) R_x(φ), pitch θ (nose down) and roll φ (left side up): the Tait-Bryan attitude
+    of :func:`egress_msgs_py.frames.roll_pitch_yaw` at zero yaw."""
+    return quat_mul(quat_about_axis(E_Y, pitch_rad), quat_about_axis(E_X, roll_rad))
+
+
 def cayley_quat(w: np.ndarray) -> np.ndarray:
     """Quaternion of the Cayley transform cay(ŵ) = (I - ŵ/2)⁻¹(I + ŵ/2) of a rotation vector ``w``."""
     q = np.concatenate([[1.0], 0.5 * np.asarray(w, dtype=float)])
@@ -255,8 +261,8 @@ class BodiesConfig:
                      wheel_mass_kg=p["vehicle.wheel_mass_kg"], wheel_inertia_kgm2=tuple(p["vehicle.wheel_inertia_kgm2"]),
                      wheel_attachments_m=wheels, gravity_mps2=p["sim.gravity_mps2"],
                      initial_position_m=tuple(p["init.hull_position_m"]), initial_pitch_deg=p["init.hull_pitch_deg"],
-                     initial_velocity_mps=tuple(quat_to_matrix(quat_about_axis(E_Y, np.radians(p["init.hull_pitch_deg"])))
-                                                [:, 0] * p["init.speed_mps"]),
+                     initial_velocity_mps=tuple(quat_to_matrix(attitude(np.radians(p["init.hull_pitch_deg"])))[:, 0]
+                                                * p["init.speed_mps"]),
                      initial_travel_m=((0.0, p["init.suspension_travel_m"]),) * len(wheels))
         if not p["init.static"]:
             return config
@@ -325,8 +331,8 @@ class VehicleBodies:
         c = config
         bodies = cls(c.hull_mass_kg, c.hull_inertia_kgm2, c.wheel_mass_kg, c.wheel_inertia_kgm2, c.wheel_attachments_m,
                      gravity=(0.0, 0.0, -c.gravity_mps2))
-        q = quat_mul(quat_about_axis(E_Y, np.radians(c.initial_pitch_deg)), quat_about_axis(E_X, np.radians(c.initial_roll_deg)))
-        bodies.set_state(c.initial_position_m, q, c.initial_velocity_mps, np.zeros(3), c.initial_travel_m)
+        bodies.set_state(c.initial_position_m, attitude(np.radians(c.initial_pitch_deg), np.radians(c.initial_roll_deg)),
+                         c.initial_velocity_mps, np.zeros(3), c.initial_travel_m)
         return bodies
 
     # ------------------------------------------------------------------ state access

@@ -25,7 +25,7 @@ import numpy as np
 
 from egress_msgs_py.errors import ConfigError
 
-from .rigid_body import E_X, E_Y, Loads, VehicleBodies, quat_about_axis, quat_mul
+from .rigid_body import Loads, VehicleBodies, attitude
 
 NEWTON_MAX_ITER = 30
 """Newton steps allowed; the forces are linear but for the attitude's trigonometry, so it takes 3-4."""
@@ -69,12 +69,6 @@ class RestState:
     travel_m: np.ndarray
 
 
-def attitude(pitch_rad: float, roll_rad: float) -> np.ndarray:
-    """Quaternion of R = R_y(θ) R_x(φ): the Tait-Bryan attitude of :func:`egress_msgs_py.frames.roll_pitch_yaw`
-    at zero yaw."""
-    return quat_mul(quat_about_axis(E_Y, pitch_rad), quat_about_axis(E_X, roll_rad))
-
-
 def _residual(bodies: VehicleBodies, support: LinearSupport, xy: np.ndarray, unknowns: np.ndarray) -> np.ndarray:
     """The vertical force, the hull-frame roll and pitch moments and the travel forces at rest (3 + 2n)."""
     s = support
@@ -92,16 +86,13 @@ def rest_state(bodies: VehicleBodies, support: LinearSupport, xy: tuple[float, f
     """The static equilibrium of ``bodies`` on ``support`` with the hull CG over world ``xy`` (module docstring);
     the bodies are left in it, at rest.
 
+    The schema's rule for ``init.static`` gives it wheels and both spring rates > 0.
+
     Raises:
-        ConfigError: no equilibrium with every tyre on the ground (a wheel hanging free, or a carrier with no
-            fore-aft stiffness to hold a pitched wheel).
+        ConfigError: no equilibrium with every tyre on the ground (a wheel hanging free).
     """
     s, n = support, bodies.n
     weight = -float(bodies.g[2]) * (bodies.m_h + n * bodies.m_w)
-    if n == 0 or s.suspension_k_Npm <= 0.0 or s.horizontal_k_Npm <= 0.0:
-        raise ConfigError(f"init.static true is not allowed with {n} wheels, linear.suspension_k_Npm "
-                          f"{s.suspension_k_Npm:g} and linear.horizontal_k_Npm {s.horizontal_k_Npm:g}: expected wheels "
-                          "and both spring rates > 0 (the springs hold the wheels at rest)")
     per_wheel = weight / n
     travel = np.column_stack([np.zeros(n), np.full(n, per_wheel / s.suspension_k_Npm)])
     below = bodies.a[:, 2] + travel[:, 1]             # the wheel centres' height on the hull frame's z, unpitched

@@ -77,6 +77,7 @@ def test_the_solved_generalised_forces_vanish():
 
 @pytest.mark.parametrize("changes, words", [
     ({"vehicle.model": "wong"}, "expected vehicle.model 'linear'"),
+    ({"linear.horizontal_k_Npm": 0.0}, "expected wheels and both spring rates > 0"),
     ({"init.hull_position_m": [19.5, 0.0, 0.6]}, "on the level ground before any ramp or road profile"),
     ({"substrate.road.kind": "flat", "substrate.angle_deg": 10.0, "substrate.foot_x_m": 0.5},
      "on the level ground before any ramp or road profile"),

@@ -134,7 +134,8 @@ def _handling_outcome(values: Mapping[str, Any]) -> str | None:
     return "outcome.kind 'handling' needs handling.enabled true (the steering, tyre forces and driver it reports on)"
 
 
-STATIC_START = ("init.static", "vehicle.model", "flow.enabled", "init.hull_position_m", "vehicle.wheel_x_m",
+STATIC_START = ("init.static", "vehicle.model", "flow.enabled", "linear.suspension_k_Npm", "linear.horizontal_k_Npm",
+                "init.hull_position_m", "vehicle.wheel_x_m",
                 "vehicle.wheel_y_m", "vehicle.wheel_radius_m", "substrate.angle_deg", "substrate.foot_x_m",
                 "substrate.foot_z_m", "substrate.height_m", *ROAD)
 
@@ -146,6 +147,11 @@ def _static_start(values: Mapping[str, Any]) -> str | None:
         return (f"init.static true is not allowed with vehicle.model {values['vehicle.model']!r} and flow.enabled "
                 f"{values['flow.enabled']}: expected vehicle.model 'linear' and flow.enabled false (the static "
                 "equilibrium is the linear model's springs and tyres on dry ground)")
+    n, k_s, k_h = len(values["vehicle.wheel_x_m"]), values["linear.suspension_k_Npm"], values["linear.horizontal_k_Npm"]
+    if n == 0 or k_s <= 0.0 or k_h <= 0.0:
+        return (f"init.static true is not allowed with {n} wheels, linear.suspension_k_Npm {k_s:g} and "
+                f"linear.horizontal_k_Npm {k_h:g}: expected wheels and both spring rates > 0 (the springs hold the "
+                "wheels at rest)")
     x0, y0, _ = values["init.hull_position_m"]
     radius = values["vehicle.wheel_radius_m"]
     x = x0 + np.asarray(values["vehicle.wheel_x_m"], dtype=float)[:, None] + np.array([-radius, 0.0, radius])
@@ -192,6 +198,7 @@ RULES = (
          "the handling (steering, lateral tyre forces, driver) runs on the linear model with at least two axles",
          _handling_model),
     Rule(("outcome.kind", "handling.enabled"), "the handling outcome needs handling.enabled", _handling_outcome),
-    Rule(STATIC_START, "init.static starts the linear model (flow.enabled false) with every wheel on level ground, "
-         "within wheel_radius_m of its centre's x, before any ramp or road profile", _static_start),
+    Rule(STATIC_START, "init.static starts the linear model (flow.enabled false), its suspension and carrier springs "
+         "stiff (> 0), with every wheel on level ground, within wheel_radius_m of its centre's x, before any ramp or "
+         "road profile", _static_start),
 )

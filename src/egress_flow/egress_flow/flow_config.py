@@ -47,6 +47,7 @@ class FlowConfig:
     advance_ahead: float = 1.0
     advance_height: float = 1.0
     effective_wake: bool = True
+    disc_in_flow: bool = True
     sample_offset_cells: float = 2.0
     max_substeps: int = 200
     damping_zones: tuple[float, float] = (0.0, 0.0)
@@ -126,6 +127,7 @@ class FlowConfig:
             advance_ahead=v["flow.disc.advance_ahead"],
             advance_height=v["flow.disc.advance_height"],
             effective_wake=v["flow.disc.wake"] == "effective",
+            disc_in_flow=v["flow.disc.in_flow"],
             sample_offset_cells=v["flow.body.sample_offset_cells"],
             max_substeps=v["flow.max_substeps"],
             damping_zones=(v["flow.damping.zone_aft"], v["flow.damping.zone_front"]),

@@ -402,11 +402,14 @@ class FlowSolver:
             fw += sw
         results: list[DiscResult] = []
         if discs:
+            # a disc out of the flow induces nothing, so its sampled inflow is its effective wake
+            in_flow = self.config.disc_in_flow
             du, dw, results = disc_sources(g, self._face_xz, self.alpha, self.u, self.w, discs,
                                            self.config.advance_ahead, self.config.advance_height, fl.rho_water,
-                                           self.config.effective_wake)
-            fu += du
-            fw += dw
+                                           self.config.effective_wake and in_flow)
+            if in_flow:
+                fu += du
+                fw += dw
         rho_u, rho_w = face_values(rho, 0), face_values(rho, 1)
         if self._damping[0] is not None:
             u_conv = u_conv / (1.0 + h * self._damping[0])

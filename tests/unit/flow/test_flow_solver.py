@@ -155,6 +155,24 @@ def test_a_loaded_disc_reads_its_advance_speed_from_the_effective_wake():
     assert eff.advance_speed == pytest.approx(1.336, abs=2e-3)
 
 
+def test_a_disc_out_of_the_flow_pushes_the_hull_but_not_the_water():
+    """flow.disc.in_flow false: the disc reports the thrust it delivers (thrust x wet fraction) and reads its
+    advance speed from the sampled inflow, but puts no momentum into the water, which stays at rest. In the
+    flow the same disc drives the water at it towards -x (0.078 m/s after 0.02 s here)."""
+    cfg = FlowConfig(length=4.0, height=2.0, cells_x=40, cells_z=20, water_level=1.5, front="wall",
+                     surface_tension=False)
+    d = DiscInput("d", (2.0, 0.8), (1.0, 0.0), 0.05, 0.225, 1000.0, velocity=(1.0, 0.0))
+    for in_flow in (True, False):
+        s = FlowSolver(dataclasses.replace(cfg, disc_in_flow=in_flow))
+        r = s.advance(0.02, discs=[d])
+        assert r.discs[0].applied_thrust_per_span == pytest.approx(1000.0)
+        if in_flow:
+            assert float(s.velocity_at(np.array([2.0]), np.array([0.8]))[0][0]) < -0.05
+        else:
+            assert np.max(np.abs(s.u)) < 1e-9 and np.max(np.abs(s.w)) < 1e-9
+            assert r.discs[0].advance_speed == r.discs[0].sampled_advance_speed == pytest.approx(1.0)
+
+
 def test_floating_body_in_still_water_feels_its_buoyancy():
     cfg = FlowConfig(length=3.0, height=1.5, cells_x=60, cells_z=30, water_level=0.8, front="wall")
     body = ImmersedBody("box", np.array([(-0.3, -0.2), (0.3, -0.2), (0.3, 0.2), (-0.3, 0.2)]), (1.5, 0.8, 0.0))

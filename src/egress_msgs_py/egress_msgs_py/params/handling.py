@@ -22,9 +22,18 @@ PARAMS = [
           "-", "lateral Magic Formula a0..a8 (F_z in kN, slip angle in degrees, force in N): C = a0, D = a1 F_z^2 + "
           "a2 F_z, BCD = a3 sin(a4 atan(a5 F_z)), E = a6 F_z^2 + a7 F_z + a8",
           f"the passenger-car tyre of {_MF}, as reproduced in public vehicle-dynamics codes (not checked against the "
-          "paper): the ride paper gives no tyre; a 0.3 m radius is a small car's (155/80 R13 is 0.29 m), and at this "
-          "vehicle's 1.1-1.35 kN per wheel it gives a friction coefficient near 1 and a cornering stiffness about "
-          "22 per radian of the load. Camber and the set's shift terms are not modelled", VS, length=9),
+          "paper). The ride paper gives no tyre (its Table 1 has only the 150 kN/m vertical rate: no size, load "
+          "rating or lateral data) and no published set for a tyre of this vehicle's size is at hand; its 0.3 m "
+          "wheel radius is a small car's (155/80 R13 is 0.29 m), so a car tyre's set is the nearest published one. "
+          "The vehicle loads it lightly: 1.10 kN per rear and 1.35 kN per front wheel at rest, against the 2.5-4 kN "
+          "of a 1000-1600 kg car, so it runs at the light end of the set's load curves, and nothing measured on a tyre "
+          "of this vehicle's size checks them there. At these loads D = a1 F_z^2 + a2 F_z gives a friction "
+          "coefficient of 0.98-0.99 (0.96 at 2.5 kN) and BCD a cornering stiffness of 24.6 kN/rad at the rear "
+          "load and 29.5 kN/rad at the front, about 22 per radian of the load and "
+          "nearly proportional to it (a5 F_z is 0.23-0.28, where sin(a4 atan(a5 F_z)) is nearly linear): so the "
+          "vehicle steers nearly neutral, and its understeer gradient is this set's, not a prediction for a real "
+          "tyre of this size (docs/ride.md, \"Handling\"). Camber and the set's shift terms are not modelled",
+          VS, length=9),
     Param("handling.min_slip_speed_mps", "double", 1.0, "m/s",
           "floor of the wheel's forward speed in the slip angle atan(v_lat / max(|v_fwd|, this))",
           "well below the manoeuvres' speeds; keeps the slip angle finite at a standstill", (V,), min=1e-3, max=10.0),
@@ -49,7 +58,10 @@ PARAMS = [
           "handling.circle_radius_m)", "the ride paper's handling test is the double lane change", VS,
           choices=("step", "course", "circle")),
     Param("handling.step_angle_deg", "double", 10.0, "deg", "step steer: the steering-wheel angle (positive left)",
-          "small enough to keep the 70 km/h step steer in the linear range (lateral acceleration about 0.1 g)",
+          "a step in the linear range at 70 km/h: 10 deg at the steering wheel (0.67 deg at the road wheels) gives "
+          "a lateral acceleration a_y = V r = delta V^2 / (L + K V^2) of 2.7 m/s^2 (0.27 g), where the yaw-rate gain is "
+          "within 0.2 % of the linear single-track model's but the understeer gradient 7 % below it (the lateral "
+          "load transfer); handling_step_steer.yaml steps 3 deg (0.08 g) for the gradient (docs/ride.md)",
           VS, min=-720.0, max=720.0),
     Param("handling.step_start_s", "double", 1.5, "s", "step steer: when the steering wheel starts to turn",
           "after the start has settled: the ride scenarios' initial state, near the static equilibrium, pitches "

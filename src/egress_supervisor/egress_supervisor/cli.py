@@ -21,6 +21,9 @@
 ``egress replay BAG --node vehicle_node|flow_node [--until STEP] [--set NAME=VALUE ...] [--to-rerun FILE]``
     re-drive one node from a recorded run under the lockstep and compare what it publishes with the bag:
     ``identical over N steps`` (exit 0) or the first differing step, topic and field with both values (exit 1).
+``egress redrive RUN_DIR [--until STEP] [--set NAME=VALUE ...] [--out FILE]``
+    a wet run's recorded hull motion driven through the flow again with changed flow settings (a finer grid,
+    the propellers out of the flow): the hull's flow load of every step beside the recorded one (CSV).
 ``egress report RUN_DIR [--out DIR] [--times T,T,...] [--field NAME]``
     the egress paper's result figures (PNG) and report.md from a run directory, or a sweep's map.
 ``egress validate CASE [--resolution N] [--single] --out DIR``
@@ -153,6 +156,25 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     return launch.EXIT_OK if result.identical else launch.EXIT_FAILED
 
 
+def _cmd_redrive(args: argparse.Namespace) -> int:
+    from egress_msgs_py.errors import ConfigError
+
+    from . import redrive
+
+    out = args.out or args.run_dir / "redrive.csv"
+    try:
+        overrides = dict(parse_assignment(a) for a in args.set)
+        loads, recorded, params = redrive.redrive(args.run_dir, overrides, args.until, out)
+    except (bag.BagError, ParameterError, ConfigError) as exc:
+        print(f"egress redrive: {exc}", file=sys.stderr)
+        return launch.EXIT_BAD_INPUT
+    diff = abs(loads.force - recorded).max(axis=0)
+    print(f"egress redrive: {len(recorded)} steps on {params['flow.grid.cells_x']} x {params['flow.grid.cells_z']} "
+          f"cells; the hull flow force differs from the recorded by at most {diff[0] / 1e3:.3f} kN along x and "
+          f"{diff[2] / 1e3:.3f} kN along z; wrote {out}")
+    return launch.EXIT_OK
+
+
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from . import sweep, sweep_spec
 
@@ -265,6 +287,14 @@ def parser() -> argparse.ArgumentParser:
     rpl.add_argument("--to-rerun", type=Path, default=None, metavar="FILE",
                      help="also write the replay (recorded inputs, replayed outputs) as a Rerun recording")
     rpl.set_defaults(func=_cmd_replay)
+    rdr = sub.add_parser("redrive", help="a wet run's hull motion through the flow again, with changed flow settings")
+    rdr.add_argument("run_dir", type=Path, help="a wet run directory written by 'egress run' (bag and params.yaml)")
+    rdr.add_argument("--until", type=int, default=None, metavar="STEP",
+                     help="re-drive steps 0 .. STEP-1 (default: every recorded step)")
+    rdr.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                     help="change a flow parameter (repeatable), e.g. --set flow.grid.cells_x=360")
+    rdr.add_argument("--out", type=Path, default=None, help="the CSV to write (default RUN_DIR/redrive.csv)")
+    rdr.set_defaults(func=_cmd_redrive)
     rep = sub.add_parser("report", help="the egress paper's result figures and report.md from a run, or a sweep's map")
     rep.add_argument("run_dir", type=Path, help="a run directory written by 'egress run' (bag, params.yaml, "
                                                 "summary.json), or a sweep directory written by 'egress sweep'")

@@ -79,7 +79,7 @@ PARAMS += [
           "and its pressure on the hull) or acts on the hull alone, the water not feeling the propellers (false)",
           "true: the paper's actuator disc. In the 2-D plane the disc spans the whole beam, so its inflow runs under the "
           "whole hull bottom and lowers the hull's lift by 1.5-2.3 times the thrust on the egress's swim and slope "
-          "(docs/egress.md, \"The propellers' pull on the hull\"); false takes that interaction out, as a self-propulsion "
+          "(docs/egress.md, \"Where the grids part\"); false takes that interaction out, as a self-propulsion "
           "computation with the thrust applied as an external force does (ITTC 7.5-03-03-01)", _FLOW),
     Param("flow.damping.zone_aft", "double", 0.0, "m", "width of the wave-absorbing zone at the aft (x-min) boundary",
           "off: the paper's domain has none (its aft boundary is a zero-velocity inlet); widen it to absorb waves "

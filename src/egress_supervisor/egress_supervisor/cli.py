@@ -157,7 +157,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
 
 
 def _cmd_redrive(args: argparse.Namespace) -> int:
-    from egress_msgs_py.errors import ConfigError
+    from egress_msgs_py.errors import ConfigError, ModelError
 
     from . import redrive
 
@@ -168,6 +168,9 @@ def _cmd_redrive(args: argparse.Namespace) -> int:
     except (bag.BagError, ParameterError, ConfigError) as exc:
         print(f"egress redrive: {exc}", file=sys.stderr)
         return launch.EXIT_BAD_INPUT
+    except ModelError as exc:
+        print(f"egress redrive: the flow failed: {exc}", file=sys.stderr)
+        return launch.EXIT_FAILED
     diff = abs(loads.force - recorded).max(axis=0)
     print(f"egress redrive: {len(recorded)} steps on {params['flow.grid.cells_x']} x {params['flow.grid.cells_z']} "
           f"cells; the hull flow force differs from the recorded by at most {diff[0] / 1e3:.3f} kN along x and "

@@ -24,13 +24,14 @@ from .run_data import body_states, channels, run_params
 COLUMNS = ("t_s", "recorded_force_x_N", "recorded_force_z_N", "force_x_N", "force_z_N", "moment_y_Nm", "thrust_x_N")
 
 
-def recorded_motion(run_dir: Path, until: int | None) -> tuple[HullMotion, np.ndarray, np.ndarray]:
-    """The hull motion of steps 0 .. until-1 (default all), their times (s) and the recorded hull flow force (N).
+def recorded_motion(run_dir: Path, params: Mapping[str, Any], until: int | None) \
+        -> tuple[HullMotion, np.ndarray, np.ndarray]:
+    """The hull motion of steps 0 .. until-1 (default all) of the run recorded with ``params``, their times (s)
+    and the recorded hull flow force (N).
 
     Raises:
         BagError: the run is dry, recorded decimated, or ``until`` is beyond its steps.
     """
-    params = run_params(run_dir)
     if not params["flow.enabled"]:
         raise BagError(f"'{run_dir}' is a dry run (flow.enabled false): there is no hull flow load to re-drive")
     if params["run.record"] == "decimated":
@@ -60,11 +61,13 @@ def redrive(run_dir: str | Path, overrides: Mapping[str, Any] | None, until: int
         The loads, the recorded hull flow force (n, 3) and the parameters used.
 
     Raises:
-        BagError: see :func:`recorded_motion`; ParameterError, ConfigError: ``overrides`` refused.
+        BagError: see :func:`recorded_motion`; ParameterError, ConfigError: ``overrides`` refused;
+        ModelError: the flow refuses the motion under the changed settings (e.g. a body past a smaller domain).
     """
     run_dir = Path(run_dir)
-    motion, t, recorded = recorded_motion(run_dir, until)
-    params = SCHEMA.validate({**run_params(run_dir), **(overrides or {})})
+    recorded_params = run_params(run_dir)
+    motion, t, recorded = recorded_motion(run_dir, recorded_params, until)
+    params = SCHEMA.validate({**recorded_params, **(overrides or {})})
     loads = hull_loads(params, motion)
     table = np.column_stack([t, recorded[:, 0], recorded[:, 2], loads.force[:, 0], loads.force[:, 2],
                              loads.moment[:, 1], loads.thrust[:, 0]])

@@ -145,6 +145,10 @@ def test_rules_across_parameters_refuse_in_one_line():
     ({"flow.enabled": True, "substrate.angle_deg": 25.0, "substrate.height_m": 4.5, "flow.ramp.thickness": 0.3},
      r"^flow.ramp.thickness 0.3 m is not allowed: expected >= 1.5 cells \(0.375 m on this grid\) so the penalised "
      r"plate blocks the flow$"),
+    ({"flow.enabled": True, "substrate.angle_deg": 25.0, "substrate.height_m": 4.5, "substrate.foot_x_m": 0.0,
+      "flow.domain.x0_m": -25.0, "flow.domain.length": 30.0, "flow.grid.cells_x": 120},
+     r"^flow.domain.x0_m \+ flow.domain.length = 5 m is not allowed with the ramp's inflection point at x = 9.65028 m: "
+     r"expected the flow domain to reach past it"),
     ({"flow.water_level": 9.0}, r"^flow.water_level 9.0 m is not allowed: expected in \(0, 8\] m"),
     ({"flow.damping.zone_front": 25.0}, r"^flow.damping.zone_aft and zone_front \(0.0, 25.0\) m are not allowed: "
                                          r"expected two widths in \[0, 20\] m"),

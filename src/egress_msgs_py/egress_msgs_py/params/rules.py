@@ -119,6 +119,17 @@ def _ramp_plate(values: Mapping[str, Any]) -> str | None:
                                 values["flow.grid.cells_x"], values["flow.domain.height"], values["flow.grid.cells_z"])
 
 
+def _ramp_in_domain(values: Mapping[str, Any]) -> str | None:
+    if not (values["flow.enabled"] and values["substrate.angle_deg"] > 0.0):
+        return None
+    end = values["flow.domain.x0_m"] + values["flow.domain.length"]
+    x_infl = RampProfile(**ramp_fields(values)).inflection_x
+    if end > x_infl:
+        return None
+    return (f"flow.domain.x0_m + flow.domain.length = {end:g} m is not allowed with the ramp's inflection point at "
+            f"x = {x_infl:g} m: expected the flow domain to reach past it (the plate's top runs on to the front)")
+
+
 def _handling_model(values: Mapping[str, Any]) -> str | None:
     if not values["handling.enabled"] or (values["vehicle.model"] == "linear"
                                           and len(set(values["vehicle.wheel_x_m"])) >= 2):
@@ -182,6 +193,10 @@ RULES = (
           "flow.domain.height", "flow.grid.cells_z"),
          f"with the water on and a ramp, the ramp plate is at least {PLATE_CELLS:g} cells thick (the coarser of "
          "length / cells_x and height / cells_z)", _ramp_plate),
+    Rule(("flow.enabled", "substrate.angle_deg", "substrate.foot_x_m", "substrate.foot_z_m", "substrate.height_m",
+          "flow.domain.x0_m", "flow.domain.length"),
+         "with the water on and a ramp, the flow domain reaches past the ramp's inflection point: "
+         "x0_m + length > foot_x_m + height_m / tan(angle_deg)", _ramp_in_domain),
     Rule(("flow.water_level", "flow.domain.height"), "the still water lies inside the flow domain: "
          "0 < water_level <= domain.height",
          lambda v: water_level_violation(v["flow.water_level"], v["flow.domain.height"])),

@@ -3,7 +3,8 @@
 With the run's own settings the re-driven hull load is the recorded one bit for bit: the prescribed motion
 puts the hull where the run had it and the flow node's own coupling computes the load. With the
 propellers taken out of the flow the water's load on the hull changes while the motion stays the run's.
-Bad input (a dry run, steps the run does not have) is one line and exit 2."""
+Bad input (a dry run, steps the run does not have) is one line and exit 2; a flow that refuses the motion
+under the changed settings one line and exit 1."""
 
 from __future__ import annotations
 
@@ -51,3 +52,13 @@ def test_bad_input_is_one_line(swim, dry, capsys):
     assert err.count("\n") == 1 and f"the run has {STEPS} complete steps" in err
     assert cli.main(["redrive", str(dry)]) == 2
     assert "is a dry run" in capsys.readouterr().err
+
+
+def test_a_flow_that_refuses_the_motion_fails_in_one_line(swim, tmp_path, capsys):
+    """A domain 6 m high (5 m of water) has its top within the load's sampling offset of the hull's deck."""
+    out = tmp_path / "low.csv"
+    assert cli.main(["redrive", str(swim), "--set", "flow.domain.height=6", "--set", "flow.grid.cells_z=24",
+                     "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "the flow failed: body 'hull' reaches z" in err
+    assert not out.exists()

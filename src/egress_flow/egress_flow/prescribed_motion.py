@@ -13,7 +13,7 @@ it gives their load for that motion (docs/egress.md, "Where the grids part").
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -57,10 +57,9 @@ class HullLoads:
     thrust: np.ndarray
 
 
-def hull_loads(params: Mapping[str, Any], motion: HullMotion,
-               progress: Callable[[int], None] | None = None) -> HullLoads:
+def hull_loads(params: Mapping[str, Any], motion: HullMotion) -> HullLoads:
     """The hull's flow load over ``motion`` with the flow of ``params`` (validated parameter values with
-    ``flow.enabled``); ``progress(k)`` is called after each step."""
+    ``flow.enabled``)."""
     bodies = VehicleBodies.from_config(BodiesConfig.from_params(params))
     water = VehicleFlowCoupling(CouplingConfig.from_params(params), bodies)
     n = len(motion)
@@ -74,6 +73,4 @@ def hull_loads(params: Mapping[str, Any], motion: HullMotion,
         bodies.u = u
         loads = water.advance(bodies, motion.prop_on[k], motion.prop_rpm[k])
         force[k], moment[k], thrust[k] = loads.hull_force, loads.hull_torque, loads.thrust_force
-        if progress is not None:
-            progress(k)
     return HullLoads(force, moment, thrust)

@@ -112,15 +112,20 @@ def _road_ground(values: Mapping[str, Any]) -> str | None:
             "foot, water off)")
 
 
+def _water_and_ramp(values: Mapping[str, Any]) -> bool:
+    """The water is on and the substrate is a ramp, so the flow holds the ramp plate."""
+    return values["flow.enabled"] and values["substrate.angle_deg"] > 0.0
+
+
 def _ramp_plate(values: Mapping[str, Any]) -> str | None:
-    if not (values["flow.enabled"] and values["substrate.angle_deg"] > 0.0):
+    if not _water_and_ramp(values):
         return None
     return ramp_plate_violation(values["flow.ramp.thickness"], values["flow.domain.length"],
                                 values["flow.grid.cells_x"], values["flow.domain.height"], values["flow.grid.cells_z"])
 
 
 def _ramp_in_domain(values: Mapping[str, Any]) -> str | None:
-    if not (values["flow.enabled"] and values["substrate.angle_deg"] > 0.0):
+    if not _water_and_ramp(values):
         return None
     end = values["flow.domain.x0_m"] + values["flow.domain.length"]
     x_infl = RampProfile(**ramp_fields(values)).inflection_x

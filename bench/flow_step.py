@@ -14,7 +14,7 @@ flow, and the swim's outcome, so that the window's cost and its effect are read 
 
 With ``--egress``, the coupling step of the wet 25 deg egress (``scenarios/egress_25deg.yaml``:
 ``VehicleFlowCoupling.advance`` with the hull's added-mass operator measured every step, as the run
-does) on the scenario's 180 x 40 grid and the grids ``--factors`` x finer, the hull moved at its initial
+does) on the scenario's 180 x 52 grid and the grids ``--factors`` x finer, the hull moved at its initial
 5 mph towards the ramp with its propellers on (its other motion left out): milliseconds per coupling
 step, the median of ``--repeats`` blocks. With ``--against REV`` each block is run alternately with the
 flow code of git revision REV (its ``src/`` exported to a temporary directory and put first on the
@@ -161,6 +161,9 @@ def egress_coupling(factor: int, steps: int, warmup: int, profile: bool = False)
 
 def egress_bench(factors: list[int], steps: int, repeats: int, against: str | None, profile: bool) -> None:
     """The egress coupling step, this tree against ``against`` (a git revision) block by block."""
+    from egress_msgs_py.params import read_scenario
+
+    scenario = read_scenario(EGRESS)
     with exported(against) as old_src:
         for f in factors:
             n = max(10, steps // (f * f))
@@ -169,7 +172,8 @@ def egress_bench(factors: list[int], steps: int, repeats: int, against: str | No
                 new.append(run_child(__file__, ["--egress-child", str(f), str(n)], None)["ms_per_step"])
                 if old_src is not None:
                     old.append(run_child(__file__, ["--egress-child", str(f), str(n)], old_src)["ms_per_step"])
-            line = (f"egress coupling x{f} ({180 * f} x {40 * f}), {n} steps x {repeats} blocks: "
+            cells = f"{scenario['flow.grid.cells_x'] * f} x {scenario['flow.grid.cells_z'] * f}"
+            line = (f"egress coupling x{f} ({cells}), {n} steps x {repeats} blocks: "
                     f"{np.median(new):.2f} ms/step (blocks {', '.join(f'{v:.1f}' for v in new)})")
             if old:
                 line += (f"; {against}: {np.median(old):.2f} ms/step (blocks {', '.join(f'{v:.1f}' for v in old)}); "

@@ -1,23 +1,27 @@
-"""The pressure solvers measured on the wet 25 deg egress's own matrices, on its 180 x 40 grid and finer.
+"""The pressure solvers measured on the wet 25 deg egress's own matrices, on its 180 x 52 grid and finer.
 
 The egress coupling (``bench/flow_step.py``'s ``egress_setup``) is advanced ``--steps`` coupling steps
 on each grid; the pressure matrix of the last projection and of the one before are then factorised and
 solved by each candidate, on one right-hand side (a projection's) and on three (the added-mass
 operator's), to a largest residual of 1e-6 of the right-hand side's largest entry:
 
-* ``qdldl``: the sparse LDL^T factorisation the projection uses (approximate-minimum-degree order,
+* ``cholmod``: the sparse Cholesky factorisation the projection uses (``projection.SparseCholesky``:
+  CHOLMOD through cvxopt, its approximate-minimum-degree order and its supernodal/simplicial choice,
   numeric refactorisation on the fixed pattern);
+* ``qdldl``: QDLDL's simplicial LDL^T (OSQP's; approximate-minimum-degree order, numeric refactorisation
+  on the fixed pattern), which the projection used before, when qdldl is installed (it is not a
+  dependency of the project: ``pip install qdldl==0.1.9.post1``);
 * ``band``: LAPACK's banded Cholesky factorisation dpbtrf / dpbtrs (cells ordered with the vertical
   index fastest, bandwidth nz), run with one BLAS thread (two contend on the shared 2-core machine);
 * ``splu``: SuperLU (scipy) with the minimum-degree order of A^T + A;
 * ``pyamg``: smoothed-aggregation algebraic multigrid (V-cycle) as the preconditioner of CG, when
   pyamg is installed (it is not a dependency of the project);
-* ``lagged``: CG preconditioned with qdldl's factorisation of the previous step's matrix (what the
+* ``lagged``: CG preconditioned with the CHOLMOD factorisation of the previous step's matrix (what the
   projection does on the steps that do not factorise their own matrix): its iterations and time.
 
 Each figure is the median of ``--repeats`` calls, in milliseconds.
 
-Usage: .venv/bin/python bench/pressure_solve.py [--factors 1 2] [--steps 30] [--repeats 5]
+Usage: .venv/bin/python bench/pressure_solve.py [--factors 1 2 3] [--steps 30] [--repeats 5]
 """
 
 from __future__ import annotations
@@ -30,11 +34,12 @@ import argparse
 import time
 
 import numpy as np
-import qdldl
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from flow_step import egress_setup
 from scipy.linalg.lapack import dpbtrf, dpbtrs
+
+from egress_flow.projection import SparseCholesky
 
 RTOL = 1e-6
 
@@ -93,11 +98,23 @@ def measure(factor: int, steps: int, repeats: int) -> None:
     b1 = b3[:, :1]
     rows = []
 
-    upper = sp.triu(A, format="csc")
-    ldl = qdldl.Solver(upper, upper=True)
-    t_f, _ = timed(lambda: ldl.update(upper, upper=True), repeats)
-    solve = lambda r: np.column_stack([ldl.solve(r[:, j]) for j in range(r.shape[1])])  # noqa: E731
-    rows.append(("qdldl", t_f, timed(lambda: solve(b1), repeats)[0], timed(lambda: solve(b3), repeats)[0], ""))
+    lower = sp.tril(A, format="csc")
+    lower.sort_indices()
+    cholesky = SparseCholesky(lower)
+    t_f, _ = timed(lambda: cholesky.factor(lower.data), repeats)
+    rows.append(("cholmod", t_f, timed(lambda: cholesky.solve(b1), repeats)[0],
+                 timed(lambda: cholesky.solve(b3), repeats)[0], ""))
+
+    try:
+        import qdldl
+    except ImportError:
+        qdldl = None
+    if qdldl is not None:
+        upper = sp.triu(A, format="csc")
+        ldl = qdldl.Solver(upper, upper=True)
+        t_f, _ = timed(lambda: ldl.update(upper, upper=True), repeats)
+        solve = lambda r: np.column_stack([ldl.solve(r[:, j]) for j in range(r.shape[1])])  # noqa: E731
+        rows.append(("qdldl", t_f, timed(lambda: solve(b1), repeats)[0], timed(lambda: solve(b3), repeats)[0], ""))
 
     band = upper_band(A, kd)
     t_f, chol = timed(lambda: dpbtrf(band, lower=0)[0], repeats)
@@ -121,12 +138,13 @@ def measure(factor: int, steps: int, repeats: int) -> None:
         t3, (_, it3) = timed(lambda: cg(A, b3, amg), repeats)
         rows.append(("pyamg SA + CG", t_f, t1, t3, f"{it1} / {it3} CG iterations, {len(ml.levels)} levels"))
 
-    lagged_upper = sp.triu(previous, format="csc")
-    lagged = qdldl.Solver(lagged_upper, upper=True)
-    apply = lambda r: np.column_stack([lagged.solve(r[:, j]) for j in range(r.shape[1])])  # noqa: E731
-    t1, (_, it1) = timed(lambda: cg(A, b1, apply), repeats)
-    t3, (_, it3) = timed(lambda: cg(A, b3, apply), repeats)
-    rows.append(("lagged qdldl + CG", 0.0, t1, t3, f"{it1} / {it3} CG iterations"))
+    previous_lower = sp.tril(previous, format="csc")
+    previous_lower.sort_indices()  # the same pattern as ``lower``, so its values in the same order
+    lagged = SparseCholesky(lower)
+    lagged.factor(previous_lower.data)
+    t1, (_, it1) = timed(lambda: cg(A, b1, lagged.solve), repeats)
+    t3, (_, it3) = timed(lambda: cg(A, b3, lagged.solve), repeats)
+    rows.append(("lagged cholmod + CG", 0.0, t1, t3, f"{it1} / {it3} CG iterations"))
 
     g = coupling.solver.grid
     print(f"x{factor}: {g.shape[0]} x {g.shape[1]} cells, {n} unknowns, after {steps} coupling steps (ms, median of {repeats})")
@@ -137,7 +155,7 @@ def measure(factor: int, steps: int, repeats: int) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--factors", type=int, nargs="+", default=[1, 2], help="grid refinement factors")
+    ap.add_argument("--factors", type=int, nargs="+", default=[1, 2, 3], help="grid refinement factors")
     ap.add_argument("--steps", type=int, default=30, help="coupling steps before the matrices are taken")
     ap.add_argument("--repeats", type=int, default=5, help="calls per figure (the median is printed)")
     args = ap.parse_args()

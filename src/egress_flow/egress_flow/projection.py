@@ -19,22 +19,20 @@ With the density ratio of water to air (about 850) and solid faces whose open
 fraction is floored at :data:`OPEN_FLOOR`, the coefficient varies over about
 nine decades, which defeats a constant-coefficient preconditioner.  The solver
 is therefore a preconditioned conjugate gradient whose preconditioner is an
-exact sparse LDL^T factorisation (QDLDL, Stellato et al. 2020, the OSQP
-solver's factorisation, with the approximate-minimum-degree ordering of
-Amestoy, Davis & Duff 1996; no pivoting, which is stable for a symmetric
-positive definite matrix) of the matrix of an earlier step: the density and
-solid fields move by a fraction of a cell per step, so the lagged factorisation
-is a near-exact inverse and PCG converges in a few iterations; when a solve
-needed more than ``refactor_after`` iterations, the next projection factorises
-its own matrix first (and then converges in one).  The sparsity pattern never
-changes, so the ordering and the symbolic factorisation are done once and a
-refactorisation is numeric only.  On the wet egress's 180 x 40 grid a
-refactorisation costs about 4 ms and an application 0.4 ms (1.2 ms for three
-right-hand sides) on one core of the shared 2-core machine, on the 360 x 80 grid
-41 ms and 4.5 ms (11 ms), against 7.4, 0.5 (1.1) and 51, 7.4 (22) ms for a
-banded Cholesky factorisation (LAPACK dpbtrf, cells ordered with the vertical
-index fastest), whose fill grows as N nz instead of about N log N
-(``bench/pressure_solve.py``; docs/flow.md, "Performance").
+exact sparse Cholesky factorisation (``L L^T`` or ``L D L^T``) of the matrix of an earlier step
+(CHOLMOD, Chen, Davis, Hager & Rajamanickam 2008, ACM TOMS 35(3) 22, through
+cvxopt, with the approximate-minimum-degree ordering of Amestoy, Davis & Duff
+1996; supernodal, dense BLAS kernels on the columns that share a pattern, on the
+finer grids where that pays, :data:`SUPERNODAL_FROM`): the
+density and solid fields move by a fraction of a cell per step, so the lagged
+factorisation is a near-exact inverse and PCG converges in a few iterations;
+when a solve needed more than ``refactor_after`` iterations, the next projection
+factorises its own matrix first (and then converges in one).  The sparsity
+pattern never changes, so the ordering and the symbolic analysis are done once
+and a refactorisation is numeric only.  On the wet egress's 180 x 52 grid a
+refactorisation costs about as much as QDLDL's LDL^T (Stellato et al. 2020) on
+the same ordering, on the 2x and 3x grids 3.6-4.3x less, with about the same cost of
+a solve (``bench/pressure_solve.py``; docs/flow.md, "Performance").
 
 Boundaries: walls (zero normal velocity, homogeneous Neumann for p) on every
 side, optionally a pressure outlet on the x-max side (Dirichlet p given per
@@ -48,8 +46,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import qdldl
 import scipy.sparse as sp
+from cvxopt import cholmod, matrix, spmatrix
 
 from egress_msgs_py.compiled import jit
 from egress_msgs_py.errors import ModelError
@@ -58,6 +56,17 @@ from .grid import Grid, divergence, face_average, interior
 
 OPEN_FLOOR = 1e-4
 """Smallest open fraction of a face: keeps cells inside solids weakly coupled (matrix non-singular)."""
+
+SUPERNODAL_FROM = 30_000
+"""Unknowns from which the factorisation is supernodal rather than simplicial.  Measured on the wet
+egress's matrices and the dam break (``bench/pressure_solve.py``, ``bench/flow_step.py --egress``,
+``bench/dam_break.py``; docs/flow.md, "Performance"): a supernodal factorisation takes about as long
+as a simplicial one on the 180 x 52 grid (9 360 unknowns) and 3.6-4.3x less on the 2x and 3x grids
+(37 440 and 84 240), but its triangular solves cost about 1.5x a simplicial one's below a few ten
+thousand unknowns (dense kernels called on many small supernodes), and each factorisation serves
+four or more solves: the dam break at 6 000 and 24 000 cells ran 1.3 and 1.2 times as fast simplicial
+as supernodal, the egress's coupling step on the 2x grid 1.7 times as fast supernodal as with a
+simplicial factorisation (QDLDL's; CHOLMOD's simplicial one factorises no faster there)."""
 
 
 class PressureSolveError(ModelError):
@@ -112,12 +121,12 @@ class Projection:
         probe = sp.csr_matrix((np.arange(1, rows_all.size + 1, dtype=float), (rows_all, cols_all)), shape=(n, n))
         self._order = probe.data.astype(int) - 1
         self._A = probe.copy()
-        upper = sp.triu(probe, format="csc")  # the factorisation's input: the upper triangle, by columns
-        upper.sort_indices()
-        self._order_upper = upper.data.astype(int) - 1
-        self._upper = upper
-        self._ldl: qdldl.Solver | None = None
-        self._factored: np.ndarray | None = None  # the upper triangle's values that _ldl factorised
+        lower = sp.tril(probe, format="csc")  # the factorisation's input: the lower triangle, by columns
+        lower.sort_indices()
+        self._order_lower = lower.data.astype(int) - 1
+        self._lower = lower
+        self._chol: SparseCholesky | None = None
+        self._factored: np.ndarray | None = None  # the lower triangle's values that _chol factorised
         self._stale = False
         vent = [0] * grid.ndim
         vent[-1] = grid.shape[-1] - 1
@@ -140,7 +149,7 @@ class Projection:
         return coef
 
     def _assemble(self, coef: list[np.ndarray], rho: np.ndarray, dt: float) -> None:
-        """Fill the SPD matrix A = -L (L the discrete div(c grad)), as CSR and as its upper triangle (CSC), in place."""
+        """Fill the SPD matrix A = -L (L the discrete div(c grad)), as CSR and as its lower triangle (CSC), in place."""
         g = self.grid
         diag = np.zeros(g.shape)
         offs = []
@@ -162,7 +171,7 @@ class Projection:
             vals += [o, o]
         vals = np.concatenate(vals)
         self._A.data[:] = vals[self._order]
-        self._upper.data[:] = vals[self._order_upper]
+        self._lower.data[:] = vals[self._order_lower]
 
     # ----------------------------------------------------------------- solve
     def _pcg(self, b: np.ndarray, x0: np.ndarray, lim: float | np.ndarray) -> tuple[np.ndarray, int]:
@@ -239,7 +248,7 @@ class Projection:
             b_out = np.zeros(g.shape)
             b_out[-1] = 2.0 * coef[0][-1] * p_outlet / g.spacing[0] ** 2
             b += b_out.ravel()
-        refactored = self._ldl is None or self._stale or exact
+        refactored = self._chol is None or self._stale or exact
         if refactored:
             self._factor()
         p, its = self._pcg(b[:, None], self.last_pressure.reshape(-1, 1), self.tol / dt)
@@ -267,7 +276,7 @@ class Projection:
         the linear response of the pressure to a change of the right-hand side, e.g. of a solid's
         prescribed face flux (:mod:`egress_flow.added_mass`).  Returns the solutions in ``b``'s shape.
         """
-        if self._ldl is None:
+        if self._chol is None:
             raise RuntimeError("Projection.solve needs a projection first (no matrix is assembled)")
         cols = np.asarray(b, dtype=float).reshape(self._A.shape[0], -1)
         x, _ = self._pcg(cols, np.zeros_like(cols), rtol * np.max(np.abs(cols), axis=0))
@@ -275,28 +284,75 @@ class Projection:
 
     def _factor(self) -> None:
         """Factorise the assembled matrix (the first time with its ordering and symbolic analysis)."""
-        if self._ldl is None:
-            self._ldl = qdldl.Solver(self._upper, upper=True)
-        else:
-            self._ldl.update(self._upper, upper=True)
-        self._factored = self._upper.data.copy()
+        if self._chol is None:
+            self._chol = SparseCholesky(self._lower)
+        self._chol.factor(self._lower.data)
+        self._factored = self._lower.data.copy()
 
     def __getstate__(self) -> dict:
         """Copies and pickles carry the factorised values instead of the (unpicklable) factorisation."""
         state = self.__dict__.copy()
-        state["_ldl"] = None
+        state["_chol"] = None
         return state
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
         if self._factored is not None:
-            upper = self._upper.copy()
-            upper.data[:] = self._factored
-            self._ldl = qdldl.Solver(upper, upper=True)
+            self._chol = SparseCholesky(self._lower)
+            self._chol.factor(self._factored)
 
     def _precondition(self, r: np.ndarray) -> np.ndarray:
         """The factorised matrix's inverse applied to each column of ``r``."""
-        return np.column_stack([self._ldl.solve(r[:, j]) for j in range(r.shape[1])])
+        return self._chol.solve(r)
+
+
+class SparseCholesky:
+    """Sparse Cholesky factorisation of a symmetric positive definite matrix of fixed pattern, refactorised on new values.
+
+    CHOLMOD (Chen, Davis, Hager & Rajamanickam 2008) through cvxopt: the fill-reducing ordering
+    (approximate minimum degree) and the symbolic analysis of the pattern are done once, in the
+    constructor, supernodal (``L L^T``) from :data:`SUPERNODAL_FROM` unknowns and simplicial
+    (``L D L^T``) below; :meth:`factor` is the numeric factorisation of new values on that pattern,
+    :meth:`solve` the triangular solves.
+
+    Args:
+        lower: the lower triangle (diagonal included) as a CSC matrix with sorted indices; its
+            pattern is the one factorised, its values are not used.
+    """
+
+    def __init__(self, lower: sp.csc_matrix):
+        n = lower.shape[0]
+        cols = np.repeat(np.arange(n), np.diff(lower.indptr))
+        probe = np.arange(1.0, lower.nnz + 1.0)
+        self._m = spmatrix(matrix(probe), matrix(lower.indices.astype(int)), matrix(cols), (n, n))
+        # cvxopt keeps its own column order of the entries: where each of its entries is in ``lower.data``
+        self._order = np.array(self._m.V, dtype=int).ravel() - 1
+        options = dict(cholmod.options)
+        cholmod.options["supernodal"] = 2 if n >= SUPERNODAL_FROM else 0
+        try:
+            self._factor = cholmod.symbolic(self._m, uplo="L")
+        finally:
+            cholmod.options.clear()
+            cholmod.options.update(options)
+
+    def factor(self, data: np.ndarray) -> None:
+        """Numeric factorisation of the pattern with the values ``data`` (in ``lower.data``'s order).
+
+        The supernodal ``L L^T`` refuses a matrix that is not positive definite (:class:`ModelError`); the
+        simplicial ``L D L^T`` does not check its pivots, and a CG preconditioned with it then fails to
+        converge (:class:`PressureSolveError`)."""
+        self._m.V = matrix(np.asarray(data, dtype=float)[self._order])
+        try:
+            cholmod.numeric(self._m, self._factor)
+        except ArithmeticError as e:
+            raise ModelError(f"pressure matrix is not positive definite (CHOLMOD stopped at pivot {e}): "
+                             "a face coefficient is not finite and positive") from e
+
+    def solve(self, b: np.ndarray) -> np.ndarray:
+        """``A^-1 b`` for each column of ``b`` (cells x right-hand sides)."""
+        x = matrix(np.asarray(b, dtype=float))
+        cholmod.solve(self._factor, x)
+        return np.array(x)
 
 
 @jit

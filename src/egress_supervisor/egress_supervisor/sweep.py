@@ -60,6 +60,17 @@ _RUNNING: set[subprocess.Popen] = set()
 _RUNNING_LOCK = threading.Lock()
 
 
+def point_environment(environ: Mapping[str, str]) -> dict[str, str]:
+    """The environment of a point's ``egress run``: ``environ`` with one BLAS thread unless it says otherwise.
+
+    The sweep runs one point per core already, so the threads OpenBLAS would start per process (one per
+    core, in the pressure factorisation's dense kernels on the finer grids) only contend: on the 2-core
+    machine with the other core busy, the 2x grid's factorisation took 35-46 ms on one thread and 48-70 ms
+    on two. ``OPENBLAS_NUM_THREADS`` set by the caller is kept.
+    """
+    return {**environ, "OPENBLAS_NUM_THREADS": environ.get("OPENBLAS_NUM_THREADS", "1")}
+
+
 def run_point(scenario: str, overrides: Mapping[str, Any], point_dir: str, processes: str) -> dict[str, Any]:
     """Run one point as ``egress run`` (on a worker); returns its status, reason, times, outcome and run dir.
 
@@ -76,7 +87,7 @@ def run_point(scenario: str, overrides: Mapping[str, Any], point_dir: str, proce
     for name, value in overrides.items():
         cmd += ["--set", f"{name}={json.dumps(value)}"]  # JSON is YAML: the value reads back as it was
     try:
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=point_environment(os.environ))
     except OSError as exc:
         return {"status": "failed", "reason": f"egress run could not start: {exc}"}
     with _RUNNING_LOCK:

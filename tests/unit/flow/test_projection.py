@@ -1,10 +1,13 @@
 """Variable-density projection: divergence-free output, hydrostatic balance, solids, outlet."""
 
 import numpy as np
+import pytest
+import scipy.sparse as sp
 
 from egress_flow.fluids import Fluids
 from egress_flow.grid import Grid, divergence
-from egress_flow.projection import Projection
+from egress_flow.projection import SUPERNODAL_FROM, Projection, SparseCholesky
+from egress_msgs_py.errors import ModelError
 
 
 def _random_velocity(g, seed=1):
@@ -75,3 +78,59 @@ def test_outlet_carries_net_flux():
     vel, p, _ = Projection(g, outlet=True).project([u, w], rho, 1e-2, p_outlet=np.zeros(10))
     assert np.max(np.abs(divergence(g, vel))) * 1e-2 < 1e-7
     assert np.all(vel[0][0] == 0.0)
+
+
+def _variable_laplacian(nx, nz, seed):
+    """Lower triangle (CSC, sorted) and full matrix of an SPD 5-point operator whose face coefficients
+    span six decades, as the pressure matrix's do across the free surface and at solid faces."""
+    rng = np.random.default_rng(seed)
+    n = nx * nz
+    idx = np.arange(n).reshape(nx, nz)
+    cx = 10.0 ** rng.uniform(-6.0, 0.0, size=(nx - 1, nz))
+    cz = 10.0 ** rng.uniform(-6.0, 0.0, size=(nx, nz - 1))
+    diag = np.full((nx, nz), 1e-3)  # a vented cell's worth of Dirichlet coupling everywhere
+    diag[:-1] += cx
+    diag[1:] += cx
+    diag[:, :-1] += cz
+    diag[:, 1:] += cz
+    rows = np.concatenate([idx.ravel(), idx[:-1].ravel(), idx[1:].ravel(), idx[:, :-1].ravel(), idx[:, 1:].ravel()])
+    cols = np.concatenate([idx.ravel(), idx[1:].ravel(), idx[:-1].ravel(), idx[:, 1:].ravel(), idx[:, :-1].ravel()])
+    vals = np.concatenate([diag.ravel(), -cx.ravel(), -cx.ravel(), -cz.ravel(), -cz.ravel()])
+    A = sp.csr_matrix((vals, (rows, cols)), shape=(n, n))
+    lower = sp.tril(A, format="csc")
+    lower.sort_indices()
+    return lower, A
+
+
+@pytest.mark.parametrize("shape", [(30, 20), (250, 130)], ids=["simplicial", "supernodal"])
+def test_the_sparse_cholesky_solves_and_refactorises(shape):
+    """Both kinds of factorisation (below and above SUPERNODAL_FROM unknowns) solve three right-hand
+    sides to round-off of the matrix's conditioning, and a refactorisation on new values of the same
+    pattern solves the new matrix, not the old one."""
+    n = shape[0] * shape[1]
+    assert (n >= SUPERNODAL_FROM) == (shape == (250, 130))
+    lower, A = _variable_laplacian(*shape, seed=3)
+    chol = SparseCholesky(lower)
+    x_true = np.random.default_rng(4).normal(size=(n, 3))
+    chol.factor(lower.data)
+    x = chol.solve(A @ x_true)
+    assert x.shape == (n, 3)
+    assert np.max(np.abs(A @ x - A @ x_true)) < 1e-9 * np.max(np.abs(A @ x_true))
+    lower2, A2 = _variable_laplacian(*shape, seed=5)
+    assert np.array_equal(lower2.indices, lower.indices)
+    chol.factor(lower2.data)
+    b = A @ x_true
+    x2 = chol.solve(b)
+    assert np.max(np.abs(A2 @ x2 - b)) < 1e-9 * np.max(np.abs(b))
+    assert np.max(np.abs(x2 - x_true)) > 0.1 * np.max(np.abs(x_true))
+
+
+def test_a_matrix_that_is_not_positive_definite_is_refused_in_one_line():
+    """The supernodal LL^T meets the negative pivot and says so (the simplicial LDL^T of the coarser
+    grids does not check its pivots; the projection's CG then fails to converge and says that)."""
+    lower, _ = _variable_laplacian(250, 130, seed=6)
+    chol = SparseCholesky(lower)
+    bad = lower.data.copy()
+    bad[0] = -1.0  # the first column's diagonal entry
+    with pytest.raises(ModelError, match="not positive definite"):
+        chol.factor(bad)

@@ -137,3 +137,9 @@ def test_the_progress_line_counts_points_and_estimates_the_time_left_from_the_po
     q.show("egress sweep: point abc: succeeded")
     assert log.text == "egress sweep: point abc: succeeded\n"
     assert "left" not in p.line(finished=9, failed=0, remaining=0, ran=9)
+
+
+def test_a_point_runs_with_one_blas_thread_unless_told_otherwise():
+    env = sweep.point_environment({"PATH": "/bin"})
+    assert env == {"PATH": "/bin", "OPENBLAS_NUM_THREADS": "1"}
+    assert sweep.point_environment({"OPENBLAS_NUM_THREADS": "4"})["OPENBLAS_NUM_THREADS"] == "4"

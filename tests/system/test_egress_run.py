@@ -114,30 +114,29 @@ def test_bag_info_refuses_a_non_bag(tmp_path):
     assert res.stderr.count("\n") == 1 and "not a rosbag2 bag" in res.stderr
 
 
-def wait_for_running(domain: int, timeout_s: float) -> bool:
-    """Watch /egress/run_status on ``domain`` (as any ROS tool could) until the run is running."""
+def wait_for_clock(domain: int, t_s: float, timeout_s: float) -> bool:
+    """Watch /clock on ``domain`` (as any ROS tool could) until the run's simulated time reaches ``t_s``."""
     import rclpy
-    from diagnostic_msgs.msg import DiagnosticArray
     from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from rosgraph_msgs.msg import Clock
 
-    from egress_msgs_py import codec, qos
+    from egress_msgs_py import qos
 
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain)
     try:
         node = rclpy.create_node("test_watcher", context=ctx)
-        seen: list[str] = []
-        node.create_subscription(DiagnosticArray, topics.RUN_STATUS,
-                                 lambda m: seen.append(codec.decode_run_status(m).state), qos.STATUS)
-        from rclpy.executors import SingleThreadedExecutor
-
+        latest = [0.0]
+        node.create_subscription(Clock, topics.CLOCK,
+                                 lambda m: latest.__setitem__(0, m.clock.sec + 1e-9 * m.clock.nanosec), qos.LOCKSTEP)
         ex = SingleThreadedExecutor(context=ctx)
         ex.add_node(node)
         end = time.monotonic() + timeout_s
-        while time.monotonic() < end and "running" not in seen:
+        while time.monotonic() < end and latest[0] < t_s:
             ex.spin_once(timeout_sec=0.1)
         node.destroy_node()
-        return "running" in seen
+        return latest[0] >= t_s
     finally:
         rclpy.shutdown(context=ctx)
 
@@ -149,8 +148,8 @@ def test_killed_vehicle_node_fails_the_run_naming_it(tmp_path, scenario_variant,
     proc = subprocess.Popen([*EGRESS, "run", str(scenario), "--out", str(tmp_path)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")  # the watcher's discovery, like the run's
-    assert wait_for_running(domain, 60.0), "the run never reached 'running'"
-    time.sleep(1.0)  # some hundreds of steps
+    # 0.1 s of simulated time is 50 steps, however loaded the machine (a fixed wall-clock wait is not)
+    assert wait_for_clock(domain, 0.1, 120.0), "the run's clock never reached 0.1 s"
     run_dir = next(d for d in tmp_path.iterdir() if (d / "pids.json").exists())
     pid = json.loads((run_dir / "pids.json").read_text())["vehicle_node"]
     os.kill(pid, signal.SIGKILL)

@@ -15,7 +15,8 @@ from __future__ import annotations
 import os
 import sys
 import traceback
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from typing import Any
 
 import rclpy
@@ -185,14 +186,29 @@ def internal_error(exc: BaseException) -> str:
     return f"internal error: {type(exc).__name__}: {exc}\n{trace}"
 
 
-def make_executor(context: rclpy.context.Context | None = None) -> EventsExecutor:
-    """The executor every egress process spins: rclpy's events executor.
+@contextmanager
+def executor_for(nodes: Sequence[Node], context: rclpy.context.Context | None = None) -> Iterator[EventsExecutor]:
+    """The executor every egress process spins, rclpy's events executor, with ``nodes`` added; leaving
+    the block shuts it down, then destroys the nodes.
 
     rclpy spends CPU per message (rclpy#1389); the events executor dispatches each
     callback without rebuilding a wait set, which halves the per-step cost of the
     lockstep against ``SingleThreadedExecutor`` (bench/lockstep.py measures it).
+
+    The order matters: the events executor holds every subscription and QoS event handle of its
+    nodes in use until it is shut down, so a node destroyed first keeps them alive, and they are
+    finalised when the executor is collected, after the node and its context are gone; that has
+    crashed the supervisor with a segmentation fault.
     """
-    return EventsExecutor(context=context)
+    executor = EventsExecutor(context=context)
+    for node in nodes:
+        executor.add_node(node)
+    try:
+        yield executor
+    finally:
+        executor.shutdown()
+        for node in nodes:
+            node.destroy_node()
 
 
 def check_ros_parameters(argv: list[str]) -> None:
@@ -233,14 +249,12 @@ def run_node(factory: Callable[[], ContractNode], name: str, args: list[str] | N
         except (ParameterError, ConfigError) as exc:  # a value the node's descriptors or its models refuse
             print(f"{name}: {exc}", file=sys.stderr)
             return 2
-        executor = make_executor()
-        executor.add_node(node)
-        try:
-            while rclpy.ok() and not node.run_finished:
-                executor.spin_once(timeout_sec=0.1)
-        except KeyboardInterrupt:
-            pass
-        node.destroy_node()
+        with executor_for([node]) as executor:
+            try:
+                while rclpy.ok() and not node.run_finished:
+                    executor.spin_once(timeout_sec=0.1)
+            except KeyboardInterrupt:
+                pass
         return 1 if node.error else 0
     finally:
         if rclpy.ok():

@@ -29,7 +29,7 @@ import yaml
 from egress_msgs_py import topics
 from egress_msgs_py.errors import ConfigError
 from egress_msgs_py.params import SCHEMA, ParameterError, read_scenario
-from egress_msgs_py.ros_node import internal_error, make_executor
+from egress_msgs_py.ros_node import executor_for, internal_error
 
 from . import outcome
 from .progress import Progress
@@ -198,16 +198,11 @@ def run_in_process(prep: Prepared, progress: Callable[[Progress], None] | None =
         sup = SupervisorNode(prep.run_id, prep.bag_dir, overrides=prep.params, context=ctx, watch=stop,
                              progress=progress)
         write_params_file(prep.bag_dir / "params.yaml", prep.params)
-        executor = make_executor(ctx)
-        for n in (*nodes, sup):
-            executor.add_node(n)
-        _spin(executor, sup)
-        end = time.monotonic() + 1.0  # let the nodes see the terminal run status
-        while time.monotonic() < end and not all(n.run_finished for n in nodes):
-            executor.spin_once(timeout_sec=0.05)
-        for n in (*nodes, sup):
-            executor.remove_node(n)
-            n.destroy_node()
+        with executor_for([*nodes, sup], ctx) as executor:
+            _spin(executor, sup)
+            end = time.monotonic() + 1.0  # let the nodes see the terminal run status
+            while time.monotonic() < end and not all(n.run_finished for n in nodes):
+                executor.spin_once(timeout_sec=0.05)
         return sup.summary
 
 
@@ -271,14 +266,11 @@ def run_processes(prep: Prepared, progress: Callable[[Progress], None] | None = 
                                  progress=progress)
             write_params_file(prep.bag_dir / "params.yaml", prep.params)
             holder["c"] = Children(prep.bag_dir, env)
-            executor = make_executor(ctx)
-            executor.add_node(sup)
-            _spin(executor, sup)
-            end = time.monotonic() + 0.5  # deliver the terminal status
-            while time.monotonic() < end:
-                executor.spin_once(timeout_sec=0.05)
-            executor.remove_node(sup)
-            sup.destroy_node()
+            with executor_for([sup], ctx) as executor:
+                _spin(executor, sup)
+                end = time.monotonic() + 0.5  # deliver the terminal status
+                while time.monotonic() < end:
+                    executor.spin_once(timeout_sec=0.05)
             return sup.summary
         finally:
             if "c" in holder:

@@ -34,7 +34,7 @@ from sensor_msgs.msg import JointState
 from egress_msgs_py import codec, qos, topics
 from egress_msgs_py.params import SCHEMA
 from egress_msgs_py.payloads import Channels
-from egress_msgs_py.ros_node import make_executor
+from egress_msgs_py.ros_node import executor_for
 
 from . import bag, launch
 from .recorder import Recorder
@@ -190,82 +190,77 @@ def replay(run_dir: str | Path, node: str, until: int | None = None, overrides: 
         replayed = _node(node, params, ctx)
         driver = Driver(node, ctx)
         recorder = Recorder(Path(tmp) / "replay") if rerun_out else None
-        executor = make_executor(ctx)
-        for n in (replayed, driver):
-            executor.add_node(n)
+        with executor_for([replayed, driver], ctx) as executor:
 
-        def wait(ready) -> bool:
-            end = time.monotonic() + timeout_s
-            while not ready() and not replayed.error and time.monotonic() < end:
-                executor.spin_once(timeout_sec=POLL_S)
-            return ready()
-
-        def send(topic: str, raw: bytes) -> None:
-            driver.pubs[topic].publish(raw)
-            if recorder:
-                recorder.write(topic, raw)
-
-        compared = {t: 0 for t in driver.received}
-
-        def compare(k: int) -> Difference | None:
-            for topic, got in driver.received.items():
-                while compared[topic] < len(got):
-                    i = compared[topic]
-                    compared[topic] += 1
-                    if recorder:
-                        recorder.write(topic, got[i])
-                    if i >= len(rec[topic]):
-                        if topic == topics.FLOW_TELEMETRY and not rec[topic]:
-                            continue  # recorded with run.record = lockstep: no flow telemetry to compare
-                        return Difference(k, topic, "(message)", "absent", f"message {i}")
-                    step = _fields(topic, rec[topic][i])[0]
-                    d = difference(topic, k if step < 0 else step, rec[topic][i], got[i])
-                    if d:
-                        return d
-            return None
-
-        try:
-            if not wait(driver.matched):
-                return Result(node, 0, f"the driver and {node} did not match their topics within {timeout_s} s")
-            outcome: Difference | str | None = None
-            k = 0
-            for k in range(steps):
-                if node == topics.VEHICLE_NODE:
-                    send(topics.CLOCK, rec[topics.CLOCK][k])
-                    send(topics.BODY_STATES, rec[topics.BODY_STATES][k])
-                    answered = wait(lambda k=k: all(len(driver.received[t]) > k for t in driver.received))
-                else:
-                    grant = codec.encode_channels(Channels(k * replayed.dt_ns, k), "StepGrant")
-                    send(topics.STEP_GRANT, grant)
-                    answered = wait(lambda k=k: len(driver.received[topics.BODY_STATES]) > k)
-                    if answered:
-                        send(topics.VEHICLE_LOADS, rec[topics.VEHICLE_LOADS][k])
-                        answered = wait(lambda k=k: len(driver.received[topics.STEP_DONE]) > k)
-                outcome = compare(k)
-                if outcome is None and not answered:
-                    outcome = (f"step {k}: {node} reported: {replayed.error}" if replayed.error
-                               else f"step {k}: {node} did not answer within run.step_timeout_s = {timeout_s} s")
-                if outcome is not None:
-                    break
-            else:
-                k = steps
-                end = time.monotonic() + TRAILING_S
-                while time.monotonic() < end:
+            def wait(ready) -> bool:
+                end = time.monotonic() + timeout_s
+                while not ready() and not replayed.error and time.monotonic() < end:
                     executor.spin_once(timeout_sec=POLL_S)
-                outcome = compare(steps - 1)
-            failure = None
-            if isinstance(outcome, str) and replayed.error and replayed.error in recorded_reason(run_dir):
-                outcome, failure = None, replayed.error  # the recorded run failed there, with the same reason
-            if recorder:
-                recorder.close()
-                launch.write_params_file(recorder.path / "params.yaml", params)
-                from . import rerun_export
+                return ready()
 
-                rerun_export.export(recorder.path, rerun_out)
-            return Result(node, k, outcome, failure)
-        finally:
-            if recorder:
-                recorder.close()
-            for n in (replayed, driver):
-                executor.remove_node(n)
-                n.destroy_node()
+            def send(topic: str, raw: bytes) -> None:
+                driver.pubs[topic].publish(raw)
+                if recorder:
+                    recorder.write(topic, raw)
+
+            compared = {t: 0 for t in driver.received}
+
+            def compare(k: int) -> Difference | None:
+                for topic, got in driver.received.items():
+                    while compared[topic] < len(got):
+                        i = compared[topic]
+                        compared[topic] += 1
+                        if recorder:
+                            recorder.write(topic, got[i])
+                        if i >= len(rec[topic]):
+                            if topic == topics.FLOW_TELEMETRY and not rec[topic]:
+                                continue  # recorded with run.record = lockstep: no flow telemetry to compare
+                            return Difference(k, topic, "(message)", "absent", f"message {i}")
+                        step = _fields(topic, rec[topic][i])[0]
+                        d = difference(topic, k if step < 0 else step, rec[topic][i], got[i])
+                        if d:
+                            return d
+                return None
+
+            try:
+                if not wait(driver.matched):
+                    return Result(node, 0, f"the driver and {node} did not match their topics within {timeout_s} s")
+                outcome: Difference | str | None = None
+                k = 0
+                for k in range(steps):
+                    if node == topics.VEHICLE_NODE:
+                        send(topics.CLOCK, rec[topics.CLOCK][k])
+                        send(topics.BODY_STATES, rec[topics.BODY_STATES][k])
+                        answered = wait(lambda k=k: all(len(driver.received[t]) > k for t in driver.received))
+                    else:
+                        grant = codec.encode_channels(Channels(k * replayed.dt_ns, k), "StepGrant")
+                        send(topics.STEP_GRANT, grant)
+                        answered = wait(lambda k=k: len(driver.received[topics.BODY_STATES]) > k)
+                        if answered:
+                            send(topics.VEHICLE_LOADS, rec[topics.VEHICLE_LOADS][k])
+                            answered = wait(lambda k=k: len(driver.received[topics.STEP_DONE]) > k)
+                    outcome = compare(k)
+                    if outcome is None and not answered:
+                        outcome = (f"step {k}: {node} reported: {replayed.error}" if replayed.error
+                                   else f"step {k}: {node} did not answer within run.step_timeout_s = {timeout_s} s")
+                    if outcome is not None:
+                        break
+                else:
+                    k = steps
+                    end = time.monotonic() + TRAILING_S
+                    while time.monotonic() < end:
+                        executor.spin_once(timeout_sec=POLL_S)
+                    outcome = compare(steps - 1)
+                failure = None
+                if isinstance(outcome, str) and replayed.error and replayed.error in recorded_reason(run_dir):
+                    outcome, failure = None, replayed.error  # the recorded run failed there, with the same reason
+                if recorder:
+                    recorder.close()
+                    launch.write_params_file(recorder.path / "params.yaml", params)
+                    from . import rerun_export
+
+                    rerun_export.export(recorder.path, rerun_out)
+                return Result(node, k, outcome, failure)
+            finally:
+                if recorder:
+                    recorder.close()

@@ -55,9 +55,11 @@ def test_25deg_is_climbed(climb_25):
     assert out["min_speed_mps"] == pytest.approx(5 * MPH, rel=1e-6)
     rear_way = prep.params["substrate.height_m"] / np.tan(np.radians(25.0)) - (-3.4 - 2.4)
     assert out["time_s"] < rear_way / (5 * MPH)
-    # The limit slip rule caps the slip at the target (reached by lightly loaded wheels in the hops at
-    # the foot and the crest; test_25deg_climb_is_torque_limited).
-    assert out["peak_wheel_slip"] == pytest.approx(prep.params["powertrain.target_slip"], abs=0.01)
+    # The limit slip rule caps the slip of the loaded wheels at the target; the peak is the rear axle
+    # touching down on the top at the locked group's spin, set in the air by the loaded front axles
+    # (test_25deg_climb_is_torque_limited).
+    target = prep.params["powertrain.target_slip"]
+    assert target < out["peak_wheel_slip"] < target + 0.1
 
 
 def test_25deg_with_half_torque_is_not_climbed(half_torque_25, climb_25):
@@ -144,6 +146,12 @@ def test_half_torque_meets_the_papers_criterion_without_climbing(half_torque_25)
     assert crossing.hull_velocity[0] == pytest.approx(1.2, abs=0.2)
 
 
+def _peak_loaded_slip(slip, normal):
+    """(step, wheel) of the largest |slip| of a wheel bearing load, the outcome's peak_wheel_slip."""
+    k, wheel = np.unravel_index(np.where(normal > 0.0, np.abs(slip), -1.0).argmax(), slip.shape)
+    return int(k), int(wheel)
+
+
 def test_25deg_climb_is_torque_limited(climb_25):
     """On the ramp, wherever the tyres carry at least half the weight, the wheels take the whole available
     torque (sum T_P = T_AP: the torque limit binds, not the target-slip cap) at small slip: the loaded
@@ -158,15 +166,20 @@ def test_25deg_climb_is_torque_limited(climb_25):
     applied = np.array([c.values[tm.POWERTRAIN_TORQUE].sum() for c in tel])
     available = np.array([c.values[tm.AVAILABLE_TORQUE][0] for c in tel])
     assert np.mean(np.isclose(applied, available, rtol=1e-6)[carried]) > 0.9
-    slip = np.array([c.values[tm.SLIP] for c in tel])[carried[:, None] & (normal > 0.1 * weight / 8)]
-    assert 0.01 < np.median(slip) < 0.05
+    slip = np.array([c.values[tm.SLIP] for c in tel])
+    assert 0.01 < np.median(slip[carried[:, None] & (normal > 0.1 * weight / 8)]) < 0.05
+    k, wheel = _peak_loaded_slip(slip, normal)
+    assert slip[k, wheel] == pytest.approx(climb_25[1]["outcome"]["peak_wheel_slip"])
+    assert wheel >= 6 and normal[k - 1, wheel] == 0.0               # the rear axle, the step it lands
+    target = prep.params["powertrain.target_slip"]
+    assert np.abs(slip[k - 1][normal[k - 1] > 0.0]).max() == pytest.approx(target, abs=1e-6)  # the cap held
 
 
 def test_35deg_hop_at_the_ramp_foot_ends_the_climb(climb_35):
     """When the rear axles meet the slope the hull pitches past 45 deg bow up and all eight tyres leave
     the ramp (measured: 50.1 deg, 0.25 s); the vehicle lands still moving forward (1.5 m/s) and stops
     soon after (measured: 0.46 s): the landing, not the tyres' adhesion, ends the climb. The peak slip
-    is a wheel spinning up without load."""
+    is a wheel just landed, still turning at the rate the group kept in the air while the hull slowed."""
     prep, summary = climb_35
     states, _, tel, t = _recorded(prep)
     normal = np.array([c.values[tm.NORMAL_FORCE] for c in tel])
@@ -179,5 +192,7 @@ def test_35deg_hop_at_the_ramp_foot_ends_the_climb(climb_35):
     assert speed[landing] > 1.0
     assert speed[landing:].min() <= 0.0 and t[landing + int(np.argmax(speed[landing:] <= 0.0))] - t[landing] < 0.6
     slip = np.array([c.values[tm.SLIP] for c in tel])
-    k, wheel = np.unravel_index(np.abs(slip).argmax(), slip.shape)
-    assert abs(slip[k, wheel]) == pytest.approx(summary["outcome"]["peak_wheel_slip"]) and normal[k, wheel] == 0.0
+    k, wheel = _peak_loaded_slip(slip, normal)
+    assert abs(slip[k, wheel]) == pytest.approx(summary["outcome"]["peak_wheel_slip"])
+    # a wheel of the landing axle, still at the spin the group kept in the air while the hull slowed
+    assert 0 < (k - int(np.flatnonzero(airborne)[-1])) * prep.params["sim.dt_s"] < 0.2

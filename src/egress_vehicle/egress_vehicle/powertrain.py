@@ -22,8 +22,13 @@ gets the limit and spins on its own. A wheel whose spin rate has passed
   step's spin rate) is below the target i_tar;
 * ``"limit"`` (default): the physically sensible reading, the torque is
   withheld when the slip would exceed the target, i.e. the locked wheels' spin
-  is capped at the rate where the most restrictive wheel reaches i_tar (and at
-  ω_lim); the cap is applied inside the implicit step, so it does not chatter.
+  is capped at the rate where the most restrictive loaded wheel reaches i_tar
+  (and at ω_lim); the cap is applied inside the implicit step, so it does not
+  chatter. A wheel off the ground has no slip to limit, so it does not set the
+  cap (over a crest, the front axle in the air would otherwise hold the loaded
+  wheels on the slope at its own target, near zero slip); when no wheel bears
+  load (swimming, a hop), every wheel sets it, so the spin stays at the target
+  slip for the hull's speed and the wheels land without spinning up to ω_lim.
 
 Each spin equation T_P + T_F - T_T = I_w,r dω/dt is advanced implicitly
 (:func:`egress_vehicle.tire.implicit_spin`); a locked group is one equation
@@ -140,7 +145,7 @@ class Powertrain:
         return target_peripheral_speed(u, self.target_slip, self.speed_floor) / self.radius
 
     def step(self, omega0: Array, u: Array, slip0: Array, flow_torque: Array, dt: float,
-             tractive_torque_of: Callable[[Array], Array], bound: Array) -> SpinUpdate:
+             tractive_torque_of: Callable[[Array], Array], bound: Array, loaded: Array) -> SpinUpdate:
         """Distribute the available torque and advance every wheel's spin by ``dt``.
 
         Args:
@@ -152,14 +157,18 @@ class Powertrain:
             tractive_torque_of: T_T(ω) per wheel, (n,), for an (n,) array of spin rates or one rate for all
                 wheels (tyre loads fixed).
             bound: upper bound on |T_T| per wheel, N m.
+            loaded: the wheels whose tyre presses on the substrate (they set the ``"limit"`` rule's cap).
         """
-        omega0 = np.asarray(omega0, dtype=float)
+        omega0, u = np.asarray(omega0, dtype=float), np.asarray(u, dtype=float)
         n = self.n
         total = float(self.available_torque(omega0 * self.rolling_radius).sum())
         powered = omega0 <= self.omega_lim
         if self.rule == "printed":
             powered &= slip0 >= self.target_slip
-        cap = min(self.omega_lim, float(self.target_omega(u).min())) if self.rule == "limit" else np.inf
+        cap = np.inf
+        if self.rule == "limit":
+            loaded = np.asarray(loaded, dtype=bool)
+            cap = min(self.omega_lim, float(self.target_omega(u[loaded] if loaded.any() else u).min()))
         torque = np.zeros(n)
         alone = ~powered  # wheels integrated on their own, with the torque in ``torque``
         omega_group = 0.0

@@ -197,7 +197,8 @@ class WongVehicle:
         flow = flow if flow.size == n else np.zeros(n)
         traction = self.tire.traction(u, st)
         slip0 = traction.slip(self.omega)
-        spin = self.powertrain.step(self.omega, u, slip0, flow, dt, traction.torque, self.tire.torque_bound(st))
+        spin = self.powertrain.step(self.omega, u, slip0, flow, dt, traction.torque, self.tire.torque_bound(st),
+                                     pressing)
         self.omega = spin.omega
         i, f_t, _ = traction.at(spin.omega)
         (self.contact_force, wheel_force, rolling, contact_normal, contact_stiffness,

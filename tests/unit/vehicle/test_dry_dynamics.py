@@ -29,7 +29,7 @@ MPH = 0.44704
 class LockedBrakes(Powertrain):
     """A brake that holds every wheel at ω = 0: the spin equation with dω/dt = 0 gives the torque it takes."""
 
-    def step(self, omega0, u, slip0, flow_torque, dt, tractive_torque_of, bound) -> SpinUpdate:
+    def step(self, omega0, u, slip0, flow_torque, dt, tractive_torque_of, bound, loaded) -> SpinUpdate:
         omega = np.zeros(self.n)
         torque = tractive_torque_of(omega) - flow_torque
         return SpinUpdate(omega=omega, torque=torque, available=0.0)

@@ -98,6 +98,39 @@ def test_limit_rule_holds_slip_at_the_target(flat_params, level):
         assert np.all(tel[tm.TRACTIVE_FORCE] > 0.5 * tel[tm.NORMAL_FORCE])
 
 
+def _spin_powertrain(u, loaded, steps=300, dt=0.002):
+    """The default powertrain driving eight wheels whose loaded ones have a linear tyre,
+    T_T = R k i with i = 1 - u / (R ω), from free rolling; the spin rates after ``steps``."""
+    pt = Powertrain(PowertrainConfig.from_params(P), 8, D_EQ)
+    stiffness = 2.0e4  # N per unit slip: the torque to hold i_tar is well inside the available torque
+
+    def tractive(w):
+        w = np.broadcast_to(np.asarray(w, dtype=float), u.shape)
+        return np.where(loaded, R * stiffness * (1.0 - u / (R * w)), 0.0)
+
+    omega = u / R
+    for _ in range(steps):
+        omega = pt.step(omega, u, np.zeros(8), np.zeros(8), dt, tractive, np.full(8, 1e6), loaded).omega
+    return omega
+
+
+def test_a_wheel_in_the_air_does_not_set_the_limit_rules_cap():
+    """Over a crest the front axle leaves the ground moving slower along its tangent (the horizontal top)
+    than the loaded wheels on the slope: the loaded wheels' slip stays at the target instead of being held
+    at the airborne axle's, near zero."""
+    u = np.array([0.8, 0.8, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0])
+    loaded = np.array([False, False, True, True, True, True, True, True])
+    omega = _spin_powertrain(u, loaded)
+    np.testing.assert_allclose(omega, 1.0 / (0.75 * R), rtol=1e-9)      # slip 0.25 on the loaded wheels
+
+
+def test_with_no_wheel_loaded_every_wheel_sets_the_cap():
+    """Swimming: the locked wheels spin at the target slip of the slowest, not up to ω_lim."""
+    u = np.array([0.8, 0.8, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0])
+    omega = _spin_powertrain(u, np.zeros(8, dtype=bool))
+    np.testing.assert_allclose(omega, 0.8 / (0.75 * R), rtol=1e-9)
+
+
 def test_printed_rule_starves_low_slip_wheels_and_runs_slipping_wheels_away(flat_params, level):
     """Errata: as printed ('no torque if slip is less than the target') the rule is unstable."""
     p = flat_params(powertrain__slip_rule="printed")

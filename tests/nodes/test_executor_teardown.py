@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import pytest
 import rclpy
-from rclpy.context import Context
 from rclpy.impl.implementation_singleton import rclpy_implementation
 from std_msgs.msg import String
 
@@ -14,28 +13,18 @@ from egress_supervisor import launch
 RCLError = rclpy_implementation.RCLError
 
 
-@pytest.fixture
-def ctx():
-    with launch.ros_domain() as domain:
-        context = Context()
-        rclpy.init(context=context, domain_id=domain)
-        try:
-            yield context
-        finally:
-            rclpy.shutdown(context=context)
-
-
-def test_leaving_the_executor_block_destroys_the_subscriptions_of_its_nodes(ctx):
-    node = rclpy.create_node("teardown_probe", context=ctx)
-    sub = node.create_subscription(String, "teardown_probe", lambda _m: None, 10)
-    pub = node.create_publisher(String, "teardown_probe", 10)
-    with executor_for([node], ctx) as executor:
-        pub.publish(String(data="x"))
-        for _ in range(5):
-            executor.spin_once(timeout_sec=0.01)
-        assert sub.handle.get_topic_name() == "/teardown_probe"
-    # held in use by an executor that is still up, the handle would outlive destroy_node and be
-    # finalised only when the executor is collected, after the context is gone
-    with pytest.raises(RCLError, match="subscription pointer is invalid"):
-        sub.handle.get_topic_name()
-    assert executor.get_nodes() == []
+def test_leaving_the_executor_block_destroys_the_subscriptions_of_its_nodes():
+    with launch.ros_context() as (ctx, _env):
+        node = rclpy.create_node("teardown_probe", context=ctx)
+        sub = node.create_subscription(String, "teardown_probe", lambda _m: None, 10)
+        pub = node.create_publisher(String, "teardown_probe", 10)
+        with executor_for([node], ctx) as executor:
+            pub.publish(String(data="x"))
+            for _ in range(5):
+                executor.spin_once(timeout_sec=0.01)
+            assert sub.handle.get_topic_name() == "/teardown_probe"
+        # held in use by an executor that is still up, the handle would outlive destroy_node and be
+        # finalised only when the executor is collected, after the context is gone
+        with pytest.raises(RCLError, match="subscription pointer is invalid"):
+            sub.handle.get_topic_name()
+        assert executor.get_nodes() == []

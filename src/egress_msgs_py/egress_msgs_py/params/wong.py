@@ -138,8 +138,8 @@ PARAMS: list[Param] = [
     Param("powertrain.target_slip", "double", 0.25, "-", "target slip i_tar", T1, V, min=1e-3, max=0.999),
     Param("powertrain.slip_rule", "string", "limit", "-",
           "target-slip rule: 'printed' (no torque while slip < i_tar, as printed) or 'limit' (no torque beyond "
-          "i_tar)", "the printed rule powers only wheels already slipping past the target and runs them away to "
-          "ω_lim; the limit rule is traction control and is the default", V, choices=("printed", "limit")),
+          "i_tar on a loaded wheel)", "the printed rule powers only wheels already slipping past the target and runs "
+          "them away to ω_lim; the limit rule is traction control and is the default", V, choices=("printed", "limit")),
     # ------------------------------------------------------------------ propeller control (section 4.5)
     Param("control.water_speed_mps", "double", 5 * MPH, "m/s", "objective speed in water (propellers off above)",
           T1 + " (5 mph)", V, min=0.0, max=50.0),

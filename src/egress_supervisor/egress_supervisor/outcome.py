@@ -220,10 +220,9 @@ class RampClimb(Outcome):
             self.max_extent, self.max_extent_at, self.speed_at_max_extent = extent, t_s, speed
         self.min_speed = min(self.min_speed, speed)
         slip = tel.values.get(tm.SLIP)
-        if slip is not None and slip.size:
-            loaded = tel.values.get(tm.IN_CONTACT, np.ones(slip.size)) > 0.5  # an airborne wheel's slip drives nothing
-            if loaded.any():
-                self.peak_slip = max(self.peak_slip, float(np.abs(slip[loaded]).max()))
+        bearing = tel.values[tm.NORMAL_FORCE] > 0.0  # an airborne wheel's slip drives nothing
+        if slip is not None and bearing.any():
+            self.peak_slip = max(self.peak_slip, float(np.abs(slip[bearing]).max()))
         self._phases(t_s, states, tel, speed)
         if (wheel_x > self.ramp.inflection_x).all() and speed > 0.0:
             self.climbed = True

@@ -19,7 +19,7 @@ def test_ramp_climb_extent_slip_and_speed():
     x_on_slope = ramp.foot_x + 0.5 * (ramp.inflection_x - ramp.foot_x)
     states = BodyStates(stamp_ns=0, step=0, hull_velocity=np.array([1.0, 0.0, 0.0]),
                         wheel_position=np.array([[x_on_slope, 0.0, 0.0], [ramp.foot_x - 2.0, 0.0, 0.0]]))
-    tel = Channels(stamp_ns=0, step=0, values={tm.SLIP: np.array([0.2, -0.3]), tm.NORMAL_FORCE: np.zeros(2)})
+    tel = Channels(stamp_ns=0, step=0, values={tm.SLIP: np.array([0.2, -0.3]), tm.NORMAL_FORCE: np.full(2, 1e4)})
     assert not ev.update(0.002, states, tel, None)
     out = ev.result()
     assert out["max_extent_m"] == (x_on_slope - ramp.foot_x) / np.cos(ramp.angle_rad)
@@ -27,7 +27,9 @@ def test_ramp_climb_extent_slip_and_speed():
     assert out["slope_length_m"] == ramp.height / np.sin(ramp.angle_rad)
     past = BodyStates(stamp_ns=0, step=1, hull_velocity=np.array([0.5, 0.0, 0.0]),
                       wheel_position=np.full((2, 3), ramp.inflection_x + 1.0))
-    assert ev.update(0.004, past, tel, None) and ev.result()["climbed"]
+    airborne = Channels(stamp_ns=0, step=1, values={tm.SLIP: np.array([0.9, 0.1]), tm.NORMAL_FORCE: np.array([0.0, 1e4])})
+    assert ev.update(0.004, past, airborne, None) and ev.result()["climbed"]
+    assert ev.result()["peak_wheel_slip"] == 0.3  # the wheel in the air does not count
 
 
 # ---------------------------------------------------------------- ramp-climb phases on synthetic egresses

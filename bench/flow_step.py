@@ -13,9 +13,9 @@ the flow advanced within every coupling step): its real-time factor, the share o
 flow, and the swim's outcome, so that the window's cost and its effect are read side by side.
 
 With ``--egress``, the coupling step of the wet 25 deg egress (``scenarios/egress_25deg.yaml``:
-``VehicleFlowCoupling.advance`` with the hull's added-mass operator measured every step, as the run
-does) on the scenario's 180 x 52 grid and the grids ``--factors`` x finer, the hull moved at its initial
-5 mph towards the ramp with its propellers on (its other motion left out): milliseconds per coupling
+``VehicleFlowCoupling.advance`` with the scenario's parameters, so the hull's added-mass operator is
+measured as the run measures it) on the scenario's 180 x 52 grid and the grids ``--factors`` x finer, the
+hull moved at its initial 5 mph towards the ramp with its propellers on (its other motion left out): milliseconds per coupling
 step, the median of ``--repeats`` blocks. With ``--against REV`` each block is run alternately with the
 flow code of git revision REV (its ``src/`` exported to a temporary directory and put first on the
 path of a child process running this script), so that both are measured under the same machine load;

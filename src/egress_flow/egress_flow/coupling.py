@@ -13,7 +13,8 @@ the flow of the window. One step per window is the flow advanced within each cou
   pressure force; nothing is added by hand. The hull's added mass, which afloat in this plane is
   about 2.5 times its own mass in heave, many times that over the ramp plate and zero out of the
   water, is the operator a flow advance measures from its own first projection
-  (:mod:`egress_flow.added_mass`), every ``flow.added_mass_every_steps`` coupling steps; it is handed
+  (:mod:`egress_flow.added_mass`), at every advance whose projection factorises its own matrix and at
+  least every ``flow.added_mass_every_steps`` coupling steps; it is handed
   to the rigid-body core with the loads for the implicit added-mass correction, which is then exact
   for the linear part of the flow's response (up to the operator's change since it was measured) and
   so stable however light the hull is against the water it moves;
@@ -109,7 +110,7 @@ class CouplingConfig:
         prop_sense: per propeller +1 for a right-handed, -1 for a left-handed one (``propeller.rotation``).
         prop_axial_length: the disc's axial thickness (m).
         window_steps: coupling steps per flow advance (``flow.window_steps``).
-        added_mass_every_steps: coupling steps between added-mass measurements.
+        added_mass_every_steps: most coupling steps between added-mass measurements.
         dt: the coupling step (s).
     """
 
@@ -288,8 +289,10 @@ class VehicleFlowCoupling:
         thrusts, open_torques = disc_loads(self.open_water, n, np.full(n.shape, self.advance_speed), 2 * self.r_tip,
                                            self.rho)
         disc = self._disc(b, float(np.sum(thrusts)) / self.beam)
-        # at the first window start at least added_mass_every coupling steps after the last measurement
-        measure = self._measured_at is None or self._steps - self._measured_at >= self.added_mass_every
+        # at the first window start at least added_mass_every coupling steps after the last measurement, and
+        # at every one whose projection factorises its own matrix anyway (then it costs only its three solves)
+        due = self._measured_at is None or self._steps - self._measured_at >= self.added_mass_every
+        measure = due or self.solver.projection.factorises_next
         res = self.solver.advance(self.window, [self._immersed(b)], [disc] if n.size else [], measure_added_mass=measure)
         load = res.loads["hull"]
         if measure:

@@ -133,6 +133,12 @@ class Projection:
         self._vent = int(idx[tuple(vent)]) if not outlet else None
         self.last_pressure = np.zeros(grid.shape)
 
+    @property
+    def factorises_next(self) -> bool:
+        """Whether the next :meth:`project` factorises its own matrix whatever ``exact`` says: the first one,
+        or the one after a solve that needed more than ``refactor_after`` iterations."""
+        return self._chol is None or self._stale
+
     # ---------------------------------------------------------------- matrix
     def face_coefficients(self, rho: np.ndarray, open_faces: list[np.ndarray] | None, dt: float) -> list[np.ndarray]:
         """``o dt / rho_f`` on every face (zero on walls; outlet faces use the cell density)."""
@@ -356,15 +362,6 @@ class SparseCholesky:
 
 
 @jit
-def _row_dot(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, v: np.ndarray, i: int, c: int) -> float:
-    """Row ``i`` of the CSR matrix times column ``c`` of ``v``."""
-    s = 0.0
-    for j in range(indptr[i], indptr[i + 1]):
-        s += data[j] * v[indices[j], c]
-    return s
-
-
-@jit
 def _residual(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, b: np.ndarray, x: np.ndarray,
               r: np.ndarray, lim: np.ndarray) -> bool:
     """``r = b - A x`` (A in CSR; columns of b, x and r are right-hand sides); whether every column's
@@ -373,7 +370,10 @@ def _residual(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, b: np.n
     worst = np.zeros(m)
     for i in range(n):
         for c in range(m):
-            r[i, c] = b[i, c] - _row_dot(indptr, indices, data, x, i, c)
+            s = 0.0
+            for j in range(indptr[i], indptr[i + 1]):
+                s += data[j] * x[indices[j], c]
+            r[i, c] = b[i, c] - s
             worst[c] = max(worst[c], abs(r[i, c]))
     return np.all(worst <= lim)
 
@@ -388,7 +388,9 @@ def _cg_step(indptr: np.ndarray, indices: np.ndarray, data: np.ndarray, p: np.nd
     pap = np.zeros(m)
     for i in range(n):
         for c in range(m):
-            s = _row_dot(indptr, indices, data, p, i, c)
+            s = 0.0
+            for j in range(indptr[i], indptr[i + 1]):
+                s += data[j] * p[indices[j], c]
             Ap[i, c] = s
             pap[c] += p[i, c] * s
     step = np.zeros(m)

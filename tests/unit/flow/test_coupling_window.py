@@ -94,3 +94,31 @@ def test_shaft_torques_react_on_the_hull_about_its_x_axis(hands, sense):
     assert q > 500.0  # a B4-70 at 2000 rpm in bollard pull absorbs kilonewton-metres
     roll = out.hull_torque - np.array([0.0, out.step.loads["hull"].my * p["hull.beam_m"], 0.0])
     np.testing.assert_allclose(roll, -sense * q * bodies.rotation[:, 0], atol=1e-9 * q)
+
+
+def test_the_added_mass_operator_is_measured_when_due_and_at_every_factorisation():
+    """With flow.added_mass_every_steps = 4 the operator is measured at least every 4 coupling steps, and in
+    between at each advance whose projection factorises its own matrix anyway (its lagged preconditioner
+    went stale); the steps in between hold the last one."""
+    values = read_scenario(SWIM)
+    values.update({"flow.added_mass_every_steps": 4})
+    p = SCHEMA.validate(values)
+    bodies = VehicleBodies.from_config(BodiesConfig.from_params(p))
+    water = VehicleFlowCoupling(CouplingConfig.from_params(p), bodies)
+    on, rpm = np.ones(2), np.full(2, p["propeller.speed_rpm"])
+    measured, refactoring, since = [], [], None
+    for _ in range(40):
+        refactoring.append(water.solver.projection.factorises_next)
+        held = water.added_mass.copy()
+        s = water.advance(bodies, on, rpm)
+        measured.append("hull" in s.step.added_mass)
+        due = since is None or since >= 4
+        assert measured[-1] == (due or refactoring[-1])
+        since = 1 if measured[-1] else since + 1
+        if not measured[-1]:
+            np.testing.assert_array_equal(water.added_mass, held)
+    # both triggers occur: a stale preconditioner between due steps, and a due step on a lagged one
+    off_cadence = [i for i, (m, r) in enumerate(zip(measured, refactoring)) if m and r]
+    due_only = [i for i, (m, r) in enumerate(zip(measured, refactoring)) if m and not r]
+    assert off_cadence and due_only, (measured, refactoring)
+    assert 0 < sum(measured) < 40

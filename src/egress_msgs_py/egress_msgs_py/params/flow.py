@@ -194,13 +194,17 @@ PARAMS += [
           "2.4x faster on the default grid with the 5 mph swim's speed 3 % lower and thrust 7 % higher "
           "(docs/flow.md, 'Flow window')",
           ("flow",), min=1, max=1000),
-    Param("flow.added_mass_every_steps", "integer", 1, "-",
-          "coupling steps between two measurements of the hull's added-mass operator from the flow's projection "
-          "(at the next flow-window start)",
-          "1: every flow advance, the safe choice where the operator changes fastest (a hull closing on a wall "
-          "or leaving the water, where it changes by large factors within a few steps). Afloat and on the slope "
-          "it changes by a few per cent in 10 steps, and measured every 10 steps the 25 deg egress gives the same "
-          "phases within 2 ms (docs/flow.md); measuring adds about 40 % to a flow step", ("flow",),
+    Param("flow.added_mass_every_steps", "integer", 4, "-",
+          "most coupling steps between two measurements of the hull's added-mass operator from the flow's "
+          "projection (at the next flow-window start); it is also measured at every flow advance whose projection "
+          "factorises its own matrix anyway (its lagged preconditioner went stale)",
+          "4: the operator changes fastest where a hull closes on a wall or leaves the water, by large factors "
+          "over a cell of travel; 4 steps (8 ms) are at most 3 cm of travel at the egress's 4 m/s, an eighth of a "
+          "default cell, and the projection refactorises every 2-3 steps on the wet egress anyway, so the "
+          "operator is measured every 2.7 steps on average. A measurement on a step that factorises costs only "
+          "its three solves; a due one forces a factorisation. On the 25 deg egress 4 and 10 give the phases of "
+          "measuring every step (1) to the millisecond and the extent within 1 mm, and 4 runs 1.14x as fast as 1 "
+          "(docs/flow.md, 'How often')", ("flow",),
           min=1, max=100000),
     Param("flow.telemetry_every_steps", "integer", 50, "-",
           "coupling steps between two flow-telemetry messages (free surface; water fraction and velocity at cell "

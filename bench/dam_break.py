@@ -52,16 +52,17 @@ def main() -> None:
                 runs["new"].append(run_child(__file__, ["--child", str(n), str(args.aspect)], None))
                 if old_src is not None:
                     runs["old"].append(run_child(__file__, ["--child", str(n), str(args.aspect)], old_src))
+            cells = runs["new"][0]["cells"]
             parts = []
             for label, rs in runs.items():
                 if not rs:
                     continue
                 wall = float(np.median([r["wall_s"] for r in rs]))
-                cost = 1e6 * wall / (rs[0]["cells"] * T_END)
+                cost = 1e6 * wall / (cells * T_END)
                 name = "this tree" if label == "new" else args.against
                 parts.append(f"{name}: {wall:.2f} s, {cost:.2f} us per cell per unit T, front RMS {rs[0]['rms']:.3f}")
                 runs[label] = cost
-            line = f"dam break n^2 = {args.aspect}, {n} cells per a ({rs[0]['cells']} cells, T = {T_END}): " + "; ".join(parts)
+            line = f"dam break n^2 = {args.aspect}, {n} cells per a ({cells} cells, T = {T_END}): " + "; ".join(parts)
             if old_src is not None:
                 line += f"; cost ratio {runs['old'] / runs['new']:.2f}"
             print(line, flush=True)

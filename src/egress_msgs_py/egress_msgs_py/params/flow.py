@@ -203,8 +203,8 @@ PARAMS += [
           "default cell, and the projection refactorises every 2-3 steps on the wet egress anyway, so the "
           "operator is measured every 2.7 steps on average. A measurement on a step that factorises costs only "
           "its three solves; a due one forces a factorisation. On the 25 deg egress 4 and 10 give the phases of "
-          "measuring every step (1) to the millisecond and the extent within 1 mm, and 4 runs 1.14x as fast as 1 "
-          "(docs/flow.md, 'How often')", ("flow",),
+          "measuring every step (1) to the millisecond and the extent within 1 mm, and the run takes 92 s in one "
+          "process (docs/flow.md, 'How often')", ("flow",),
           min=1, max=100000),
     Param("flow.telemetry_every_steps", "integer", 50, "-",
           "coupling steps between two flow-telemetry messages (free surface; water fraction and velocity at cell "
